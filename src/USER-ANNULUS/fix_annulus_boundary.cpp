@@ -1,0 +1,644 @@
+/* ----------------------------------------------------------------------
+   USER-ANNULUS: common machinery of the boundary fixes (see the header).
+------------------------------------------------------------------------- */
+
+#include "fix_annulus_boundary.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "exceptions.h"
+#include "gran_sub_mod.h"
+#include "gran_sub_mod_damping.h"
+#include "gran_sub_mod_normal.h"
+#include "granular_model.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "respa.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using namespace FixConst;
+
+namespace {
+
+// Contact steps below which the fixes warn (PHYSICS.md: coeff_restitution's
+// restitution error is about 1% at t_c/20 and 0.4% at t_c/50).
+constexpr double kMinStepsPerContact = 50.0;
+
+struct SubModelChoice {
+  const char *keyword;
+  SubModelType type;
+  std::vector<std::string> names;
+};
+
+const std::vector<SubModelChoice> &sub_model_choices()
+{
+  static const std::vector<SubModelChoice> choices = {
+      {"damping", DAMPING, {"coeff_restitution"}},
+      {"tangential",
+       TANGENTIAL,
+       {"linear_nohistory", "linear_history", "linear_history_classic", "mindlin_classic",
+        "mindlin", "mindlin/force", "mindlin_rescale", "mindlin_rescale/force"}},
+      {"rolling", ROLLING, {"sds"}},
+      {"twisting", TWISTING, {"marshall", "sds"}},
+  };
+  return choices;
+}
+
+std::string join(const std::vector<std::string> &words)
+{
+  std::string out;
+  for (const auto &w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixAnnulusBoundary::FixAnnulusBoundary(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), first_fix_keyword(0), default_stiffness(0.0), default_restitution(1.0),
+    impact_speed(0.0), dt(0.0), nlevels_respa(0), normal_law(annulus::NormalLaw::Hooke),
+    force_exponent(1.0), size_history(0), totals_step(-1), totals_valid(false),
+    history_callbacks(false)
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Fix {} requires atom attributes radius, rmass, omega and torque "
+               "(atom_style sphere)",
+               style);
+
+  time_depend = 1;
+  restart_global = 1;
+  scalar_flag = 0;
+  vector_flag = 1;
+  global_freq = 1;
+  extvector = -1;    // the derived fix sets extlist
+  dynamic_group_allow = 1;
+
+  parse_granular_model(narg, arg);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixAnnulusBoundary::~FixAnnulusBoundary()
+{
+  if (copymode) return;
+  delete[] extlist;
+  if (history_callbacks) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
+  for (auto &s : surfaces) {
+    delete s.model;
+    memory->destroy(s.history);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   granular <normal> <stiffness> <restitution> [<third coeff>]
+            [damping coeff_restitution] [tangential ...] [rolling ...]
+            [twisting ...] [limit_damping]
+------------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::parse_granular_model(int narg, char **arg)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, std::string("fix ") + style, error);
+  if (strcmp(arg[3], "granular") != 0)
+    error->all(FLERR, 3, "Fix {}: expected 'granular' followed by a contact model, got '{}'", style,
+               arg[3]);
+  if (narg < 5) error->all(FLERR, "Fix {}: missing normal contact model after 'granular'", style);
+
+  const std::string normal = arg[4];
+  int ncoeffs = 0;
+  if (normal == "hooke") {
+    normal_law = annulus::NormalLaw::Hooke;
+    force_exponent = 1.0;
+    ncoeffs = 2;
+  } else if (normal == "hertz" || normal == "hertz/material") {
+    normal_law = annulus::NormalLaw::Hertz;
+    force_exponent = 1.5;
+    ncoeffs = (normal == "hertz") ? 2 : 3;
+  } else {
+    error->all(FLERR, 4,
+               "Fix {}: unsupported normal contact model '{}' (use hooke, hertz or "
+               "hertz/material)",
+               style, arg[4]);
+  }
+  if (5 + ncoeffs > narg)
+    error->all(FLERR, "Fix {}: normal model {} needs {} coefficients", style, normal, ncoeffs);
+  default_stiffness = positive_arg(narg, arg, 5, normal + " stiffness");
+  default_restitution = positive_arg(narg, arg, 6, "restitution");
+  if (ncoeffs == 3) {
+    const double poisson = numeric_arg(narg, arg, 7, normal + " Poisson ratio");
+    if (poisson <= -1.0 || poisson > 0.5)
+      error->all(FLERR, 7, "Fix {}: Poisson ratio must lie in (-1, 0.5], got '{}'", style, arg[7]);
+  }
+
+  model_words.assign(arg + 4, arg + 5 + ncoeffs);
+  int iarg = 5 + ncoeffs;
+  bool have_damping = false, have_tangential = false;
+
+  // A throw-away model tells how many coefficients each sub-model takes.
+  GranularModel probe(lmp);
+  while (iarg < narg) {
+    const std::string word = arg[iarg];
+    if (word == "limit_damping") {
+      model_words.push_back(word);
+      ++iarg;
+      continue;
+    }
+    if (word == "heat") error->all(FLERR, iarg, "Fix {}: heat models are not supported", style);
+    auto choice = std::find_if(sub_model_choices().begin(), sub_model_choices().end(),
+                               [&](const SubModelChoice &c) { return word == c.keyword; });
+    if (choice == sub_model_choices().end()) break;    // the fix's own keywords begin
+    if (iarg + 1 >= narg)
+      error->all(FLERR, iarg, "Fix {}: missing model name after '{}'", style, word);
+    const std::string name = arg[iarg + 1];
+    if (std::find(choice->names.begin(), choice->names.end(), name) == choice->names.end())
+      error->all(FLERR, iarg + 1, "Fix {}: unsupported {} model '{}' (use {})", style, word, name,
+                 join(choice->names));
+    probe.construct_sub_model(name, choice->type);
+    const int n = probe.sub_models[choice->type]->num_coeffs;
+    if (iarg + 2 + n > narg)
+      error->all(FLERR, iarg, "Fix {}: {} model {} needs {} coefficients", style, word, name, n);
+    for (int k = 0; k < n; ++k) {
+      if (strcmp(arg[iarg + 2 + k], "NULL") == 0) continue;
+      // Stiffnesses, damping ratios and friction coefficients are all >= 0.
+      if (numeric_arg(narg, arg, iarg + 2 + k, word + " " + name + " coefficient") < 0.0)
+        error->all(FLERR, iarg + 2 + k, "Fix {}: {} {} coefficient must be >= 0, got '{}'", style,
+                   word, name, arg[iarg + 2 + k]);
+    }
+    model_words.insert(model_words.end(), arg + iarg, arg + iarg + 2 + n);
+    if (choice->type == DAMPING) have_damping = true;
+    if (choice->type == TANGENTIAL) have_tangential = true;
+    iarg += 2 + n;
+  }
+  // The restitution is the coefficient of coeff_restitution damping; smooth
+  // (frictionless) grains are the default.
+  if (!have_damping) model_words.insert(model_words.end(), {"damping", "coeff_restitution"});
+  if (!have_tangential)
+    model_words.insert(model_words.end(), {"tangential", "linear_nohistory", "0.0", "0.0"});
+  first_fix_keyword = iarg;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixAnnulusBoundary::Surface &FixAnnulusBoundary::add_surface(const std::string &name,
+                                                             double stiffness, double restitution,
+                                                             double curvature_radius)
+{
+  std::vector<std::string> words = model_words;
+  words[1] = fmt::format("{:.17g}", stiffness);
+  words[2] = fmt::format("{:.17g}", restitution);
+  std::vector<char *> argv;
+  for (auto &w : words) argv.push_back(&w[0]);
+  const int nwords = static_cast<int>(argv.size());
+
+  auto *model = new GranularModel(lmp);
+  model->contact_type = WALL;
+  // The words were checked in parse_granular_model(); what LAMMPS still
+  // rejects (combinations of sub-models) is reported with the style's name.
+  try {
+    int iarg = model->add_sub_model(argv.data(), 0, nwords, NORMAL);
+    while (iarg < nwords) {
+      const std::string word = argv[iarg];
+      if (word == "limit_damping") {
+        model->limit_damping = 1;
+        ++iarg;
+        continue;
+      }
+      for (const auto &c : sub_model_choices())
+        if (word == c.keyword) iarg = model->add_sub_model(argv.data(), iarg + 1, nwords, c.type);
+    }
+    model->init();
+  } catch (LAMMPSException &e) {
+    delete model;
+    std::string reason = e.what();
+    if (utils::strmatch(reason, "^ERROR: ")) reason = reason.substr(7);
+    reason = reason.substr(0, reason.find(" ("));
+    error->all(FLERR, "Fix {}: invalid contact model for the {}: {}", style, name, reason);
+  }
+
+  // History slots of the sub-models, laid out one after another.
+  int next_index = 0;
+  for (int m = 0; m < NSUBMODELS; m++) {
+    model->sub_models[m]->history_index = next_index;
+    next_index += model->sub_models[m]->size_history;
+  }
+  size_history = model->size_history;
+
+  Surface s;
+  s.name = name;
+  s.restitution = restitution;
+  s.stiffness = stiffness;
+  s.curvature_radius = curvature_radius;
+  s.model = model;
+  if (size_history > 0) {
+    restart_peratom = 1;
+    if (!history_callbacks) {
+      atom->add_callback(Atom::GROW);
+      atom->add_callback(Atom::RESTART);
+      history_callbacks = true;
+    }
+    memory->create(s.history, atom->nmax, size_history, "annulus:history");
+    for (int i = 0; i < atom->nmax; i++) std::fill(s.history[i], s.history[i] + size_history, 0.0);
+  }
+  surfaces.push_back(s);
+  cached_totals.resize(surfaces.size());
+  return surfaces.back();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixAnnulusBoundary::setmask()
+{
+  int mask = 0;
+  mask |= POST_FORCE;
+  mask |= POST_FORCE_RESPA;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAnnulusBoundary::contact_time(const Surface &surface, double min_mass,
+                                        double max_radius) const
+{
+  // Measure the law's stiffness from the model itself, so that every normal
+  // model (and hertz/material's mixing) is covered.
+  GranularModel *m = surface.model;
+  const double probe_overlap = 1.0e-3 * max_radius;
+  double zero[3] = {0.0, 0.0, 0.0};
+  std::vector<double> scratch(std::max(size_history, 1), 0.0);
+  m->dx[0] = m->dx[1] = 0.0;
+  m->dx[2] = max_radius - probe_overlap;
+  m->radi = max_radius;
+  m->radj = surface.curvature_radius;
+  m->meff = min_mass;
+  m->vi = m->vj = m->omegai = m->omegaj = zero;
+  m->history = scratch.data();
+  m->history_update = 0;
+  if (!m->check_contact()) return 0.0;
+  m->calculate_forces();
+  const double force = m->Fnormal;
+  if (normal_law == annulus::NormalLaw::Hooke) {
+    const double k = force / probe_overlap;
+    return annulus::hooke_contact_time(k, min_mass,
+                                       annulus::hooke_gamma_n(surface.restitution, k, min_mass));
+  }
+  if (impact_speed <= 0.0) return 0.0;
+  const double k_hertz = force / std::pow(probe_overlap, 1.5);
+  return annulus::hertz_contact_time(k_hertz, min_mass, impact_speed, surface.restitution);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::init()
+{
+  dt = update->dt;
+  for (auto &s : surfaces) s.model->dt = dt;
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
+
+  // Stability: how many steps resolve the shortest contact of each surface.
+  double local[2] = {1.0e300, 0.0};    // smallest mass, largest radius
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      local[0] = std::min(local[0], atom->rmass[i]);
+      local[1] = std::max(local[1], atom->radius[i]);
+    }
+  double min_mass, max_radius;
+  MPI_Allreduce(&local[0], &min_mass, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&local[1], &max_radius, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (max_radius <= 0.0 || comm->me != 0) return;
+  if (normal_law == annulus::NormalLaw::Hertz && impact_speed <= 0.0) {
+    error->warning(FLERR,
+                   "Fix {}: cannot estimate the Hertz contact time without an impact speed; "
+                   "set the impact_speed keyword",
+                   style);
+    return;
+  }
+  for (const auto &s : surfaces) {
+    const double t_c = contact_time(s, min_mass, max_radius);
+    if (t_c <= 0.0 || !std::isfinite(t_c)) continue;
+    const double steps = t_c / dt;
+    if (steps < kMinStepsPerContact)
+      error->warning(FLERR,
+                     "Fix {}: the timestep resolves a contact with the {} in only {:.1f} steps "
+                     "(t_c = {:.4g}, dt = {:.4g}); use at least {:.0f} for an accurate "
+                     "restitution (about 1% error at t_c/20, 0.4% at t_c/50)",
+                     style, s.name, steps, t_c, dt, kMinStepsPerContact);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::setup(int vflag)
+{
+  if (utils::strmatch(update->integrate_style, "^verlet")) {
+    post_force(vflag);
+  } else {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(nlevels_respa - 1);
+    post_force_respa(vflag, nlevels_respa - 1, 0);
+    respa->copy_f_flevel(nlevels_respa - 1);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == nlevels_respa - 1) post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::reset_dt()
+{
+  dt = update->dt;
+  for (auto &s : surfaces) s.model->dt = dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::begin_contacts()
+{
+  totals_valid = false;
+  const int update_history = update->setupflag ? 0 : 1;
+  for (auto &s : surfaces) {
+    s.stored = 0.0;
+    s.max_overlap = 0.0;
+    s.contacts = 0.0;
+    s.model->history_update = update_history;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+const std::vector<int> &FixAnnulusBoundary::contact_candidates()
+{
+  // The bound on displacements holds only when LAMMPS checks them every step.
+  const bool bounded = neighbor->dist_check && neighbor->every == 1 && neighbor->delay == 0;
+  const bool stale = !bounded || update->setupflag || neighbor->ago == 0 ||
+      candidates_step < 0 || candidates_nlocal != atom->nlocal;
+  if (!stale) return candidates;
+
+  const double margin = bounded ? neighbor->skin : 0.0;
+  const int *mask = atom->mask;
+  candidates.clear();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (may_touch(i, margin)) {
+      candidates.push_back(i);
+    } else if (has_history()) {
+      for (auto &s : surfaces) clear_history(s, i);
+    }
+  }
+  candidates_step = update->ntimestep;
+  candidates_nlocal = atom->nlocal;
+  return candidates;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::clear_history(Surface &surface, int i)
+{
+  if (has_history()) std::fill(surface.history[i], surface.history[i] + size_history, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wall_to_centre[3],
+                                       const double wall_velocity[3])
+{
+  GranularModel *m = surface.model;
+  double vwall[3] = {wall_velocity[0], wall_velocity[1], wall_velocity[2]};
+  double zero[3] = {0.0, 0.0, 0.0};
+  const double radius = atom->radius[i];
+
+  m->dx[0] = wall_to_centre[0];
+  m->dx[1] = wall_to_centre[1];
+  m->dx[2] = wall_to_centre[2];
+  m->radi = radius;
+  m->radj = surface.curvature_radius;
+  if (!m->check_contact()) {
+    clear_history(surface, i);
+    return;
+  }
+  m->meff = atom->rmass[i];
+  m->vi = atom->v[i];
+  m->vj = vwall;
+  m->omegai = atom->omega[i];
+  m->omegaj = zero;
+  if (size_history > 0) m->history = surface.history[i];
+  m->calculate_forces();
+
+  // LAMMPS evaluates the damping with the half-step velocity, a first-order
+  // error in the restitution (1.8% for Hertz at e = 0.2 and dt = t_c/100).
+  // Velocity Verlet proper needs the damping at the end of the step:
+  //   v_n(t+dt) = v_n(t+dt/2) + dt/(2m) [F_el + F_other - c v_n(t+dt)],
+  // linear in v_n(t+dt), so it is solved exactly here.
+  double force[3] = {m->forces[0], m->forces[1], m->forces[2]};
+  const double damping = m->damping_model->get_damp_prefactor();    // F_damp = -c v_n
+  double normal_speed = m->vnnr;
+  double normal_force = m->Fntot;
+  if (damping != 0.0) {
+    const double half_kick = 0.5 * dt / m->meff;
+    const double other_force = MathExtra::dot3(atom->f[i], m->nx);
+    normal_speed = (m->vnnr + half_kick * (m->Fnormal + other_force)) / (1.0 + half_kick * damping);
+    normal_force = m->Fnormal - damping * normal_speed;
+    if (m->limit_damping && normal_force < 0.0) normal_force = 0.0;
+    const double change = normal_force - m->Fntot;
+    for (int k = 0; k < 3; k++) force[k] += change * m->nx[k];
+  }
+  MathExtra::add3(atom->f[i], force, atom->f[i]);
+  MathExtra::add3(atom->torque[i], m->torquesi, atom->torque[i]);
+
+  surface.contacts += 1.0;
+  surface.max_overlap = std::max(surface.max_overlap, m->delta / (2.0 * radius));
+  surface.stored += m->Fnormal * m->delta / (force_exponent + 1.0);
+  if (!update->setupflag) {
+    surface.work += dt * MathExtra::dot3(force, vwall);
+    // Dissipation is the power of everything but the elastic normal force:
+    // normal damping, and the tangential force and the torques (friction,
+    // rolling, twisting) against the grain's motion relative to the surface.
+    double tangential[3], relative[3];
+    for (int k = 0; k < 3; k++) {
+      tangential[k] = force[k] - normal_force * m->nx[k];
+      relative[k] = atom->v[i][k] - vwall[k];
+    }
+    surface.dissipated -=
+        dt * ((normal_force - m->Fnormal) * normal_speed + MathExtra::dot3(tangential, relative) +
+              MathExtra::dot3(m->torquesi, atom->omega[i]));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+const FixAnnulusBoundary::Totals &FixAnnulusBoundary::totals(int surface_index)
+{
+  if (!totals_valid || totals_step != update->ntimestep) {
+    const int n = static_cast<int>(surfaces.size());
+    std::vector<double> sums(4 * n), sums_all(4 * n), maxima(n), maxima_all(n);
+    for (int k = 0; k < n; k++) {
+      sums[4 * k + 0] = surfaces[k].work;
+      sums[4 * k + 1] = surfaces[k].dissipated;
+      sums[4 * k + 2] = surfaces[k].stored;
+      sums[4 * k + 3] = surfaces[k].contacts;
+      maxima[k] = surfaces[k].max_overlap;
+    }
+    MPI_Allreduce(sums.data(), sums_all.data(), 4 * n, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(maxima.data(), maxima_all.data(), n, MPI_DOUBLE, MPI_MAX, world);
+    for (int k = 0; k < n; k++)
+      cached_totals[k] = {sums_all[4 * k + 0], sums_all[4 * k + 1], sums_all[4 * k + 2],
+                          maxima_all[k], sums_all[4 * k + 3]};
+    totals_step = update->ntimestep;
+    totals_valid = true;
+  }
+  return cached_totals[surface_index];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAnnulusBoundary::numeric_arg(int narg, char **arg, int iarg, const std::string &what)
+{
+  if (iarg >= narg) error->all(FLERR, "Fix {}: missing value for {}", style, what);
+  if (!utils::is_double(arg[iarg]))
+    error->all(FLERR, iarg, "Fix {}: {} must be a number, got '{}'", style, what, arg[iarg]);
+  // strtod rather than utils::numeric, whose range error names neither the
+  // style nor the argument.
+  errno = 0;
+  const double value = std::strtod(arg[iarg], nullptr);
+  if (errno == ERANGE || !std::isfinite(value))
+    error->all(FLERR, iarg, "Fix {}: {} must be a finite number, got '{}'", style, what, arg[iarg]);
+  return value;
+}
+
+double FixAnnulusBoundary::positive_arg(int narg, char **arg, int iarg, const std::string &what)
+{
+  const double value = numeric_arg(narg, arg, iarg, what);
+  if (value <= 0.0)
+    error->all(FLERR, iarg, "Fix {}: {} must be > 0, got '{}'", style, what, arg[iarg]);
+  return value;
+}
+
+/* ----------------------------------------------------------------------
+   per-atom contact history: one block of size_history per surface
+------------------------------------------------------------------------- */
+
+double FixAnnulusBoundary::memory_usage()
+{
+  return (double) atom->nmax * size_history * surfaces.size() * sizeof(double);
+}
+
+void FixAnnulusBoundary::grow_arrays(int nmax)
+{
+  if (size_history == 0) return;
+  for (auto &s : surfaces) memory->grow(s.history, nmax, size_history, "annulus:history");
+}
+
+void FixAnnulusBoundary::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (auto &s : surfaces)
+    for (int m = 0; m < size_history; m++) s.history[j][m] = s.history[i][m];
+}
+
+void FixAnnulusBoundary::set_arrays(int i)
+{
+  for (auto &s : surfaces) clear_history(s, i);
+}
+
+int FixAnnulusBoundary::pack_exchange(int i, double *buf)
+{
+  int n = 0;
+  for (auto &s : surfaces)
+    for (int m = 0; m < size_history; m++) buf[n++] = s.history[i][m];
+  return n;
+}
+
+int FixAnnulusBoundary::unpack_exchange(int nlocal, double *buf)
+{
+  int n = 0;
+  for (auto &s : surfaces)
+    for (int m = 0; m < size_history; m++) s.history[nlocal][m] = buf[n++];
+  return n;
+}
+
+int FixAnnulusBoundary::pack_restart(int i, double *buf)
+{
+  if (size_history == 0) return 0;
+  int n = 1;
+  for (auto &s : surfaces)
+    for (int m = 0; m < size_history; m++) buf[n++] = s.history[i][m];
+  buf[0] = n;    // other fixes skip our block by this count
+  return n;
+}
+
+void FixAnnulusBoundary::unpack_restart(int nlocal, int nth)
+{
+  if (size_history == 0) return;
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (auto &s : surfaces)
+    for (int k = 0; k < size_history; k++) s.history[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixAnnulusBoundary::size_restart(int /*nlocal*/)
+{
+  return size_history ? 1 + size_history * static_cast<int>(surfaces.size()) : 0;
+}
+
+int FixAnnulusBoundary::maxsize_restart()
+{
+  return size_restart(0);
+}
+
+/* ----------------------------------------------------------------------
+   global restart: the cumulative tallies (summed over ranks) and extras
+------------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::write_restart(FILE *fp)
+{
+  std::vector<double> list;
+  list.push_back(static_cast<double>(surfaces.size()));
+  for (int k = 0; k < static_cast<int>(surfaces.size()); k++) {
+    const Totals &t = totals(k);
+    list.push_back(t.work);
+    list.push_back(t.dissipated);
+  }
+  const std::vector<double> extra = restart_extra_values();
+  list.insert(list.end(), extra.begin(), extra.end());
+  if (comm->me == 0) {
+    const int size = static_cast<int>(list.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
+  }
+}
+
+void FixAnnulusBoundary::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  const int n = static_cast<int>(list[0]);
+  if (n != static_cast<int>(surfaces.size()))
+    error->all(FLERR, "Fix {}: restart file has {} surfaces, the fix defines {}", style, n,
+               surfaces.size());
+  for (int k = 0; k < n; k++) {
+    // Totals live on rank 0 only, so that the sum over ranks is right.
+    surfaces[k].work = (comm->me == 0) ? list[1 + 2 * k] : 0.0;
+    surfaces[k].dissipated = (comm->me == 0) ? list[2 + 2 * k] : 0.0;
+  }
+  read_restart_extra(list + 1 + 2 * n);
+  totals_valid = false;
+}

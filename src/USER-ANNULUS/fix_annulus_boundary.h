@@ -1,0 +1,143 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-ANNULUS: common machinery of the boundary fixes annulus/base and
+   annulus/wall. Not a style itself.
+
+   Each fix owns one or more surfaces (base; inner wall, outer wall, lid).
+   Every surface has its own LAMMPS GranularModel, built from the fix's
+   "granular ..." words with that surface's stiffness and restitution, its
+   own per-atom contact history (only when the model keeps one) and its own
+   energy tallies.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_ANNULUS_BOUNDARY_H
+#define LMP_FIX_ANNULUS_BOUNDARY_H
+
+#include "fix.h"
+
+#include "contact_maps.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+namespace Granular_NS {
+  class GranularModel;
+}
+
+class FixAnnulusBoundary : public Fix {
+ public:
+  FixAnnulusBoundary(class LAMMPS *, int, char **);
+  ~FixAnnulusBoundary() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force_respa(int, int, int) override;
+  void reset_dt() override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  // Impact speed used for the Hertz contact-time estimate; 0 when unknown.
+  double get_impact_speed() const { return impact_speed; }
+
+ protected:
+  struct Surface {
+    std::string name;    // "base", "inner wall", ...
+    double restitution = 1.0;
+    double stiffness = 0.0;
+    // Radius of curvature handed to the contact model as the wall's radius:
+    // 0 for a plane, +R for a convex cylinder, -R for a concave one.
+    double curvature_radius = 0.0;
+    Granular_NS::GranularModel *model = nullptr;
+    double **history = nullptr;
+    // tallies: cumulative ones are per rank, summed on output
+    double work = 0.0;           // done by the surface on the grains
+    double dissipated = 0.0;     // by the non-conservative contact forces
+    double stored = 0.0;         // elastic energy in current contacts
+    double max_overlap = 0.0;    // largest overlap / grain diameter this step
+    double contacts = 0.0;       // grains in contact this step
+  };
+
+  // Adds a surface whose model is the fix's granular model with this
+  // stiffness and restitution (the normal model's first two coefficients).
+  Surface &add_surface(const std::string &name, double stiffness, double restitution,
+                       double curvature_radius);
+
+  // Resets the per-step tallies; call at the start of post_force().
+  void begin_contacts();
+  // Local atoms of the group that may touch a surface before the next
+  // reneighboring: LAMMPS rebuilds its lists before any atom has moved half
+  // the skin, so an atom farther than the skin from every surface at the last
+  // rebuild cannot touch one now. Rebuilt when LAMMPS reneighbors; every step
+  // when its neighbor settings give no such bound.
+  const std::vector<int> &contact_candidates();
+  // True when local atom i is within `margin` of touching a surface of the
+  // fix (or has crossed one), wherever the surfaces move before the next
+  // reneighboring.
+  virtual bool may_touch(int i, double margin) const = 0;
+  // Force of the surface on local atom i, with wall_to_centre the vector from
+  // the nearest point of the surface to the centre (|.| < radius) and
+  // wall_velocity the surface's velocity there.
+  void apply_contact(Surface &surface, int i, const double wall_to_centre[3],
+                     const double wall_velocity[3]);
+  // Atom i no longer touches the surface: forget its contact history.
+  void clear_history(Surface &surface, int i);
+
+  // Sums of the tallies over all ranks (cumulative and per step), cached
+  // until the next post_force().
+  struct Totals {
+    double work, dissipated, stored, max_overlap, contacts;
+  };
+  const Totals &totals(int surface_index);
+
+  // Number parsing with errors that name the style and the offending word.
+  double numeric_arg(int narg, char **arg, int iarg, const std::string &what);
+  double positive_arg(int narg, char **arg, int iarg, const std::string &what);
+
+  // Extra global restart values of the derived fix, written after the tallies.
+  virtual std::vector<double> restart_extra_values() const { return {}; }
+  virtual void read_restart_extra(const double * /*values*/) {}
+
+  bool has_history() const { return size_history > 0; }
+
+  // Smallest contact duration on a surface, for the stability check.
+  double contact_time(const Surface &surface, double min_mass, double min_radius) const;
+
+  std::vector<Surface> surfaces;
+  int first_fix_keyword;    // index of the first argument after the granular model
+  double default_stiffness, default_restitution;
+  double impact_speed;    // for the Hertz contact-time estimate, 0 if unknown
+  double dt;
+  int nlevels_respa;
+
+ private:
+  std::vector<std::string> model_words;    // "hooke k e damping ... tangential ..."
+  annulus::NormalLaw normal_law;
+  double force_exponent;    // F_n ~ delta^p: stored energy = F_n delta / (p + 1)
+  int size_history;
+  std::vector<Totals> cached_totals;
+  bigint totals_step;
+  bool totals_valid;
+  bool history_callbacks;
+  std::vector<int> candidates;
+  bigint candidates_step;    // when the candidates were found, -1 for never
+  int candidates_nlocal;
+
+  void parse_granular_model(int narg, char **arg);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,262 @@
+/* ----------------------------------------------------------------------
+   USER-ANNULUS: fix annulus/wall (see the header and docs/fix_annulus_wall.rst)
+------------------------------------------------------------------------- */
+
+#include "fix_annulus_wall.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using annulus::Wall;
+
+namespace {
+enum WallOutput {
+  DISSIPATED_INNER,
+  DISSIPATED_OUTER,
+  DISSIPATED_LID,
+  CONTACTS_INNER,
+  CONTACTS_OUTER,
+  CONTACTS_LID,
+  MAX_OVERLAP,
+  STORED,
+  NUM_OUTPUTS
+};
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   fix ID group annulus/wall granular <model ...> inner R_i|none outer R_o
+       [restitution/inner e] [restitution/outer e] [stiffness/inner k]
+       [stiffness/outer k] [axis x0 y0] [lid z] [restitution/lid e]
+       [stiffness/lid k] [impact_speed v]
+------------------------------------------------------------------------- */
+
+FixAnnulusWall::FixAnnulusWall(LAMMPS *lmp, int narg, char **arg) :
+    FixAnnulusBoundary(lmp, narg, arg), inner_index(-1), outer_index(-1), lid_index(-1),
+    lid_height(0.0), impact_speed_set(false)
+{
+  if (domain->xperiodic || domain->yperiodic)
+    error->all(FLERR, "Fix annulus/wall cannot be used with a periodic x or y");
+
+  double inner_radius = -1.0, outer_radius = -1.0, x0 = 0.0, y0 = 0.0;
+  double e_inner = default_restitution, e_outer = default_restitution;
+  double e_lid = default_restitution;
+  double k_inner = default_stiffness, k_outer = default_stiffness, k_lid = default_stiffness;
+  bool have_lid = false;
+  int inner_arg = -1, lid_setting_arg = -1;
+
+  int iarg = first_fix_keyword;
+  while (iarg < narg) {
+    const std::string word = arg[iarg];
+    if (word == "inner") {
+      if (iarg + 1 < narg && strcmp(arg[iarg + 1], "none") == 0) {
+        inner_radius = 0.0;
+      } else {
+        inner_radius = numeric_arg(narg, arg, iarg + 1, "inner radius");
+        if (inner_radius < 0.0)
+          error->all(FLERR, iarg + 1, "Fix annulus/wall: inner radius must be >= 0, got '{}'",
+                     arg[iarg + 1]);
+      }
+      inner_arg = iarg + 1;
+      iarg += 2;
+    } else if (word == "outer") {
+      outer_radius = positive_arg(narg, arg, iarg + 1, "outer radius");
+      iarg += 2;
+    } else if (word == "restitution/inner") {
+      e_inner = positive_arg(narg, arg, iarg + 1, "inner-wall restitution");
+      iarg += 2;
+    } else if (word == "restitution/outer") {
+      e_outer = positive_arg(narg, arg, iarg + 1, "outer-wall restitution");
+      iarg += 2;
+    } else if (word == "restitution/lid") {
+      e_lid = positive_arg(narg, arg, iarg + 1, "lid restitution");
+      lid_setting_arg = iarg;
+      iarg += 2;
+    } else if (word == "stiffness/inner") {
+      k_inner = positive_arg(narg, arg, iarg + 1, "inner-wall stiffness");
+      iarg += 2;
+    } else if (word == "stiffness/outer") {
+      k_outer = positive_arg(narg, arg, iarg + 1, "outer-wall stiffness");
+      iarg += 2;
+    } else if (word == "stiffness/lid") {
+      k_lid = positive_arg(narg, arg, iarg + 1, "lid stiffness");
+      lid_setting_arg = iarg;
+      iarg += 2;
+    } else if (word == "axis") {
+      x0 = numeric_arg(narg, arg, iarg + 1, "axis x0");
+      y0 = numeric_arg(narg, arg, iarg + 2, "axis y0");
+      iarg += 3;
+    } else if (word == "lid") {
+      lid_height = numeric_arg(narg, arg, iarg + 1, "lid height");
+      have_lid = true;
+      iarg += 2;
+    } else if (word == "impact_speed") {
+      impact_speed = positive_arg(narg, arg, iarg + 1, "impact_speed");
+      impact_speed_set = true;
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "Fix annulus/wall: unknown keyword '{}'", word);
+    }
+  }
+  if (!have_lid && lid_setting_arg >= 0)
+    error->all(FLERR, lid_setting_arg, "Fix annulus/wall: '{}' given without 'lid'",
+               arg[lid_setting_arg]);
+  if (inner_radius < 0.0)
+    error->all(FLERR, "Fix annulus/wall: missing 'inner R_i' (use 'inner none' for no inner wall)");
+  if (outer_radius < 0.0) error->all(FLERR, "Fix annulus/wall: missing 'outer R_o'");
+  if (inner_radius >= outer_radius)
+    error->all(FLERR, inner_arg,
+               "Fix annulus/wall: inner radius {} must be smaller than outer radius {}",
+               inner_radius, outer_radius);
+
+  geometry = annulus::AnnulusGeometry(inner_radius, outer_radius, x0, y0);
+  // Curvature radii as the contact model takes them: convex +R, concave -R.
+  if (geometry.has_inner()) {
+    inner_index = static_cast<int>(surfaces.size());
+    add_surface("inner wall", k_inner, e_inner, inner_radius);
+  }
+  outer_index = static_cast<int>(surfaces.size());
+  add_surface("outer wall", k_outer, e_outer, -outer_radius);
+  if (have_lid) {
+    lid_index = static_cast<int>(surfaces.size());
+    add_surface("lid", k_lid, e_lid, 0.0);
+  }
+
+  size_vector = NUM_OUTPUTS;
+  extlist = new int[NUM_OUTPUTS]{1, 1, 1, 1, 1, 1, 0, 1};
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusWall::init()
+{
+  // Without a speed of its own, take the base's for the Hertz estimate.
+  if (!impact_speed_set) {
+    for (auto *fix : modify->get_fix_by_style("^annulus/base")) {
+      auto *base = dynamic_cast<FixAnnulusBoundary *>(fix);
+      if (base) impact_speed = base->get_impact_speed();
+    }
+  }
+
+  double max_radius = 0.0, local_max = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) local_max = std::max(local_max, atom->radius[i]);
+  MPI_Allreduce(&local_max, &max_radius, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (geometry.outer_radius() - geometry.inner_radius() < 2.0 * max_radius)
+    error->all(FLERR,
+               "Fix annulus/wall: the annulus ({} to {}) is narrower than a grain of radius {}",
+               geometry.inner_radius(), geometry.outer_radius(), max_radius);
+
+  FixAnnulusBoundary::init();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusWall::contact_with_wall(Wall wall, int surface_index, int i)
+{
+  double **x = atom->x;
+  const double radius = atom->radius[i];
+  const annulus::WallContact c = geometry.contact(wall, x[i][0], x[i][1], radius);
+  if (c.overlap > radius)
+    error->one(FLERR,
+               "Fix annulus/wall: atom {} at ({}, {}, {}) is outside the annulus (r = {}, "
+               "walls at {} and {}; step {})",
+               atom->tag[i], x[i][0], x[i][1], x[i][2], c.radial_distance, geometry.inner_radius(),
+               geometry.outer_radius(), update->ntimestep);
+  const double distance = radius - c.overlap;
+  const double wall_to_centre[3] = {c.normal[0] * distance, c.normal[1] * distance, 0.0};
+  const double at_rest[3] = {0.0, 0.0, 0.0};
+  apply_contact(surfaces[surface_index], i, wall_to_centre, at_rest);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusWall::post_force(int /*vflag*/)
+{
+  begin_contacts();
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const bool history = has_history();
+
+  for (int i : contact_candidates()) {
+    const double rsq = geometry.radial_distance_squared(x[i][0], x[i][1]);
+    if (inner_index >= 0) {
+      if (geometry.touches(Wall::Inner, rsq, radius[i]))
+        contact_with_wall(Wall::Inner, inner_index, i);
+      else if (history)
+        clear_history(surfaces[inner_index], i);
+    }
+    if (geometry.touches(Wall::Outer, rsq, radius[i]))
+      contact_with_wall(Wall::Outer, outer_index, i);
+    else if (history)
+      clear_history(surfaces[outer_index], i);
+    if (lid_index >= 0) {
+      const double gap = lid_height - x[i][2];
+      if (gap < radius[i]) {
+        if (gap < 0.0)
+          error->one(FLERR,
+                     "Fix annulus/wall: atom {} at ({}, {}, {}) is above the lid at z = {} "
+                     "(step {})",
+                     atom->tag[i], x[i][0], x[i][1], x[i][2], lid_height, update->ntimestep);
+        const double wall_to_centre[3] = {0.0, 0.0, -gap};
+        const double at_rest[3] = {0.0, 0.0, 0.0};
+        apply_contact(surfaces[lid_index], i, wall_to_centre, at_rest);
+      } else if (history) {
+        clear_history(surfaces[lid_index], i);
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixAnnulusWall::may_touch(int i, double margin) const
+{
+  const double *x = atom->x[i];
+  const double reach = atom->radius[i] + margin;
+  const double rsq = geometry.radial_distance_squared(x[0], x[1]);
+  if (geometry.touches(Wall::Inner, rsq, reach) || geometry.touches(Wall::Outer, rsq, reach))
+    return true;
+  return lid_index >= 0 && x[2] + reach > lid_height;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAnnulusWall::compute_vector(int n)
+{
+  auto dissipated = [this](int k) { return k >= 0 ? totals(k).dissipated : 0.0; };
+  auto contacts = [this](int k) { return k >= 0 ? totals(k).contacts : 0.0; };
+  switch (n) {
+  case DISSIPATED_INNER:
+    return dissipated(inner_index);
+  case DISSIPATED_OUTER:
+    return dissipated(outer_index);
+  case DISSIPATED_LID:
+    return dissipated(lid_index);
+  case CONTACTS_INNER:
+    return contacts(inner_index);
+  case CONTACTS_OUTER:
+    return contacts(outer_index);
+  case CONTACTS_LID:
+    return contacts(lid_index);
+  case MAX_OVERLAP: {
+    double largest = 0.0;
+    for (int k = 0; k < static_cast<int>(surfaces.size()); k++)
+      largest = std::max(largest, totals(k).max_overlap);
+    return largest;
+  }
+  case STORED: {
+    double sum = 0.0;
+    for (int k = 0; k < static_cast<int>(surfaces.size()); k++) sum += totals(k).stored;
+    return sum;
+  }
+  default:
+    return 0.0;
+  }
+}

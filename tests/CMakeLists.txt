@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# LAMMPS-free unit tests of the core.
+add_executable(test_core
+  core/test_drive.cpp
+  core/test_geometry.cpp
+  core/test_contact_maps.cpp)
+target_link_libraries(test_core PRIVATE annulus_core GTest::gtest_main)
+gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
+
+# Tests of the styles through the LAMMPS library interface.
+add_library(lammps_session STATIC lammps/lammps_session.cpp lammps/scenes.cpp)
+target_include_directories(lammps_session PUBLIC lammps "${lammps_source}/src")
+target_link_libraries(lammps_session PUBLIC lammps_shared)
+target_compile_definitions(lammps_session PRIVATE
+  ANNULUS_PLUGIN_FILE="$<TARGET_FILE:annulusplugin>")
+add_dependencies(lammps_session annulusplugin)
+
+set(style_tests
+  test_restitution
+  test_energy_balance
+  test_restart
+  test_bad_input)
+foreach(name IN LISTS style_tests)
+  add_executable(${name} lammps/${name}.cpp)
+  target_link_libraries(${name} PRIVATE lammps_session annulus_core GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+endforeach()
+
+# Two-rank runs; Open MPI needs leave to run as root and to oversubscribe.
+add_executable(test_mpi_tallies mpi/test_mpi_tallies.cpp)
+target_link_libraries(test_mpi_tallies PRIVATE lammps_session annulus_core GTest::gtest)
+add_test(NAME mpi_tallies_2_ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+          $<TARGET_FILE:test_mpi_tallies>)
+set_tests_properties(mpi_tallies_2_ranks PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")

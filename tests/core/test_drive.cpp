@@ -1,0 +1,431 @@
+// Base drive kinematics (PHYSICS.md section 3): the symmetric sawtooth, the
+// ramp (asymmetric sawtooth) and the sine, with the sine's phase convention
+// for every shape (phase 0, t = 0: mean height, rising).
+//
+// Tolerances. Exact checks use dyadic amplitudes, frequencies and times, for
+// which every operation in the drive is exact, so they compare with ==. The
+// other checks are bounded by the rounding of the cycle fraction
+// s = f t + phase / (2 pi): an error of a few ulp of |s| moves the position by
+// at most (peak speed / f) times that error; kRound below is that bound.
+#include "annulus_drive.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using annulus::BaseDrive;
+using annulus::DriveShape;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846264338327950288;
+constexpr double kTwoPi = 2.0 * kPi;
+
+// The monolayer reference drive of PHYSICS.md section 2 (not dyadic).
+constexpr double kA = 1.12e-3;    // m
+constexpr double kF = 50.0;       // Hz
+
+// Dyadic drive: all positions and velocities at dyadic cycle fractions exact.
+constexpr double kDyA = 0.75;
+constexpr double kDyF = 4.0;
+
+const std::vector<DriveShape> kShapes = {DriveShape::Sawtooth, DriveShape::Ramp, DriveShape::Sine};
+
+// Bound on the position error caused by rounding the cycle fraction at time
+// t: 8 ulp of (|f t| + |phase|/2pi + 1), times the largest slope ds -> z.
+double position_rounding(const BaseDrive &d, double t)
+{
+  const double s_mag = std::fabs(d.frequency() * t) + std::fabs(d.phase()) / kTwoPi + 1.0;
+  return 8.0 * DBL_EPSILON * s_mag * d.peak_speed() / d.frequency() +
+         4.0 * DBL_EPSILON * (std::fabs(d.mean_height()) + std::fabs(d.amplitude()));
+}
+
+// Cycle fraction computed independently of the drive, for choosing sample
+// times away from kinks and jumps.
+double fraction(const BaseDrive &d, double t)
+{
+  const double c = d.frequency() * t + d.phase() / kTwoPi;
+  return c - std::floor(c);
+}
+
+// Distance of the cycle fraction s from the nearest kink or jump of the shape.
+double distance_to_kink(DriveShape shape, double s)
+{
+  std::vector<double> kinks;
+  if (shape == DriveShape::Sawtooth) kinks = {0.25, 0.75};
+  if (shape == DriveShape::Ramp) kinks = {0.5};
+  double dist = 1.0;
+  for (double k : kinks) {
+    for (double shift : {-1.0, 0.0, 1.0}) dist = std::min(dist, std::fabs(s - (k + shift)));
+  }
+  return dist;
+}
+
+}    // namespace
+
+TEST(Drive, ParseDriveShapeAcceptsTheThreeNames)
+{
+  DriveShape shape = DriveShape::Sine;
+  ASSERT_TRUE(annulus::parse_drive_shape("sawtooth", shape));
+  EXPECT_EQ(shape, DriveShape::Sawtooth);
+  ASSERT_TRUE(annulus::parse_drive_shape("ramp", shape));
+  EXPECT_EQ(shape, DriveShape::Ramp);
+  ASSERT_TRUE(annulus::parse_drive_shape("sine", shape));
+  EXPECT_EQ(shape, DriveShape::Sine);
+  for (DriveShape s : kShapes) {
+    DriveShape back = s == DriveShape::Sine ? DriveShape::Ramp : DriveShape::Sine;
+    ASSERT_TRUE(annulus::parse_drive_shape(annulus::drive_shape_name(s), back));
+    EXPECT_EQ(back, s);
+  }
+}
+
+TEST(Drive, ParseDriveShapeRejectsOtherWords)
+{
+  for (const char *word : {"", "Sine", "SAWTOOTH", "saw", "triangle", "sinusoid", "sine ", " ramp",
+                           "ramps", "square", "asymmetric"}) {
+    DriveShape shape = DriveShape::Sawtooth;
+    EXPECT_FALSE(annulus::parse_drive_shape(word, shape)) << "word '" << word << "'";
+  }
+}
+
+TEST(Drive, Accessors)
+{
+  const BaseDrive d(DriveShape::Ramp, kA, kF, 0.3, -0.02);
+  EXPECT_EQ(d.shape(), DriveShape::Ramp);
+  EXPECT_EQ(d.amplitude(), kA);
+  EXPECT_EQ(d.frequency(), kF);
+  EXPECT_EQ(d.phase(), 0.3);
+  EXPECT_EQ(d.mean_height(), -0.02);
+  EXPECT_DOUBLE_EQ(d.period(), 1.0 / kF);
+}
+
+// Triangle between -A and +A: 0 rising at s = 0, top at 1/4, 0 falling at
+// 1/2, bottom at 3/4. Velocity is right-continuous: at a turning point it is
+// the velocity of the piece that starts there.
+TEST(Drive, SawtoothTurningPoints)
+{
+  const BaseDrive d(DriveShape::Sawtooth, kDyA, kDyF);
+  const double P = 1.0 / kDyF, V = 4.0 * kDyA * kDyF;
+  EXPECT_EQ(d.position(0.0), 0.0);
+  EXPECT_EQ(d.velocity(0.0), V);
+  EXPECT_EQ(d.position(0.25 * P), kDyA);
+  EXPECT_EQ(d.velocity(0.25 * P), -V);
+  EXPECT_EQ(d.position(0.5 * P), 0.0);
+  EXPECT_EQ(d.velocity(0.5 * P), -V);
+  EXPECT_EQ(d.position(0.75 * P), -kDyA);
+  EXPECT_EQ(d.velocity(0.75 * P), V);
+  EXPECT_EQ(d.position(P), 0.0);
+  EXPECT_EQ(d.velocity(P), V);
+  // Just before a turning point the previous piece still holds.
+  const double eps = 1.0 / 1048576.0;    // 2^-20 of a second, exact
+  EXPECT_EQ(d.velocity(0.25 * P - eps), V);
+  EXPECT_EQ(d.velocity(0.75 * P - eps), -V);
+  EXPECT_EQ(d.position(0.25 * P - eps), kDyA - V * eps);
+  EXPECT_EQ(d.position(0.75 * P - eps), -kDyA + V * eps);
+}
+
+TEST(Drive, SawtoothInsidePieces)
+{
+  const BaseDrive d(DriveShape::Sawtooth, kDyA, kDyF);
+  const double P = 1.0 / kDyF, V = 4.0 * kDyA * kDyF;
+  // s = 1/8: 4 s A; s = 3/8 and 5/8: (2 - 4 s) A; s = 7/8: (4 s - 4) A.
+  EXPECT_EQ(d.position(0.125 * P), 0.5 * kDyA);
+  EXPECT_EQ(d.velocity(0.125 * P), V);
+  EXPECT_EQ(d.position(0.375 * P), 0.5 * kDyA);
+  EXPECT_EQ(d.velocity(0.375 * P), -V);
+  EXPECT_EQ(d.position(0.625 * P), -0.5 * kDyA);
+  EXPECT_EQ(d.velocity(0.625 * P), -V);
+  EXPECT_EQ(d.position(0.875 * P), -0.5 * kDyA);
+  EXPECT_EQ(d.velocity(0.875 * P), V);
+  // Reference drive, non-dyadic: a triangle of slope 4 A f.
+  const BaseDrive r(DriveShape::Sawtooth, kA, kF);
+  for (double s : {0.05, 0.2, 0.3, 0.6, 0.7, 0.8, 0.95}) {
+    double unit = s < 0.25 ? 4.0 * s : (s < 0.75 ? 2.0 - 4.0 * s : 4.0 * s - 4.0);
+    const double t = s / kF;
+    EXPECT_NEAR(r.position(t), kA * unit, position_rounding(r, t)) << "s = " << s;
+    EXPECT_DOUBLE_EQ(r.velocity(t), (s < 0.25 || s > 0.75 ? 4.0 : -4.0) * kA * kF);
+  }
+}
+
+// The ramp rises from -A to +A at 2 A f over the whole period. With the sine's
+// phase convention it is at the mean height rising at s = 0, so it reaches +A
+// and jumps back to -A at s = 1/2.
+TEST(Drive, RampInsideAndVelocity)
+{
+  const BaseDrive d(DriveShape::Ramp, kDyA, kDyF);
+  const double P = 1.0 / kDyF, V = 2.0 * kDyA * kDyF;
+  EXPECT_EQ(d.position(0.0), 0.0);
+  EXPECT_EQ(d.position(0.25 * P), 0.5 * kDyA);
+  EXPECT_EQ(d.position(0.75 * P), -0.5 * kDyA);
+  EXPECT_EQ(d.position(0.125 * P), 0.25 * kDyA);
+  EXPECT_EQ(d.position(0.875 * P), -0.25 * kDyA);
+  // The velocity is 2 A f everywhere, including at the jump (right-continuous:
+  // the new piece rises too).
+  for (double s : {0.0, 0.125, 0.25, 0.4375, 0.5, 0.5625, 0.75, 0.999}) {
+    EXPECT_EQ(d.velocity(s * P), V) << "s = " << s;
+  }
+}
+
+TEST(Drive, RampJumpsByTwoAmplitudesAtHalfPeriod)
+{
+  const BaseDrive d(DriveShape::Ramp, kDyA, kDyF);
+  const double P = 1.0 / kDyF, V = 2.0 * kDyA * kDyF;
+  const double eps = 1.0 / 1048576.0;
+  // Exact at dyadic times: top just before, bottom at the jump.
+  EXPECT_EQ(d.position(0.5 * P), -kDyA);
+  EXPECT_EQ(d.position(0.5 * P - eps), kDyA - V * eps);
+  EXPECT_EQ(d.position(0.5 * P - eps) - d.position(0.5 * P), 2.0 * kDyA - V * eps);
+
+  // Dense scan of the reference drive over five periods: exactly one jump per
+  // period, of 2 A (minus the rise during one sample), located at s = 1/2
+  // (within one sample); elsewhere the steps are V dt. Phase 0.7 and a
+  // negative start make the jump times non-dyadic.
+  const BaseDrive r(DriveShape::Ramp, kA, kF, 0.7);
+  const int per_period = 1000, periods = 5;
+  const double dt = 1.0 / (kF * per_period), Vr = 2.0 * kA * kF;
+  const double t0 = -1.3 / kF;
+  int jumps = 0;
+  for (int i = 0; i < per_period * periods; ++i) {
+    const double t = t0 + i * dt;
+    const double dz = r.position(t + dt) - r.position(t);
+    const double tol = position_rounding(r, t) + position_rounding(r, t + dt);
+    if (dz < 0.0) {
+      ++jumps;
+      // Both pieces rise at V, so the step across the jump is -2 A + V dt.
+      EXPECT_NEAR(dz, -2.0 * kA + Vr * dt, tol) << "t = " << t;
+      // The jump lies in (t, t + dt]: s = 1/2 is crossed there.
+      const double s0 = fraction(r, t), s1 = fraction(r, t + dt);
+      EXPECT_TRUE(s0 < 0.5 + 1e-12 && s1 >= 0.5 - 1e-12 && s1 > s0) << s0 << " " << s1;
+    } else {
+      EXPECT_NEAR(dz, Vr * dt, tol) << "t = " << t;
+    }
+  }
+  EXPECT_EQ(jumps, periods);
+}
+
+TEST(Drive, SinePositionAndVelocity)
+{
+  for (double phase : {0.0, 0.4, -2.1, kPi, 7.0}) {
+    const BaseDrive d(DriveShape::Sine, kA, kF, phase);
+    for (double t : {0.0, 1.0e-3, 3.7e-3, 0.0151, 0.1234, -0.0077}) {
+      const double arg = kTwoPi * kF * t + phase;
+      EXPECT_NEAR(d.position(t), kA * std::sin(arg), position_rounding(d, t));
+      // Velocity error: 2 pi f times the position bound.
+      EXPECT_NEAR(d.velocity(t), kTwoPi * kA * kF * std::cos(arg),
+                  kTwoPi * kF * position_rounding(d, t));
+    }
+  }
+  // Turning points and zero crossings (exact dyadic cycle fractions).
+  const BaseDrive s(DriveShape::Sine, kDyA, kDyF);
+  // Rounding: a few ulp of the amplitude, and of the peak speed.
+  const double P = 1.0 / kDyF, vpeak = kTwoPi * kDyA * kDyF;
+  const double tol = 4.0 * DBL_EPSILON * kDyA, vtol = 4.0 * DBL_EPSILON * vpeak;
+  EXPECT_NEAR(s.position(0.0), 0.0, tol);
+  EXPECT_NEAR(s.velocity(0.0), vpeak, vtol);
+  EXPECT_NEAR(s.position(0.25 * P), kDyA, tol);
+  EXPECT_NEAR(s.velocity(0.25 * P), 0.0, vtol);
+  EXPECT_NEAR(s.position(0.5 * P), 0.0, tol);
+  EXPECT_NEAR(s.velocity(0.5 * P), -vpeak, vtol);
+  EXPECT_NEAR(s.position(0.75 * P), -kDyA, tol);
+  EXPECT_NEAR(s.velocity(0.75 * P), 0.0, vtol);
+}
+
+// Phase 0, t = 0: mean height, rising, for every shape; a phase is a shift of
+// the time by phase / (2 pi f); phase pi/2 puts sawtooth and sine at the top.
+TEST(Drive, PhaseConventionForEveryShape)
+{
+  const double mean = 0.0125;
+  for (DriveShape shape : kShapes) {
+    const BaseDrive d(shape, kA, kF, 0.0, mean);
+    EXPECT_NEAR(d.position(0.0), mean, position_rounding(d, 0.0));
+    EXPECT_GT(d.velocity(0.0), 0.0);
+    // Rising through the mean: slightly before below, slightly after above.
+    EXPECT_LT(d.position(-1.0e-6 / kF), mean);
+    EXPECT_GT(d.position(1.0e-6 / kF), mean);
+
+    for (double phase : {0.5 * kPi, 1.0, -2.5, 4.0}) {
+      const BaseDrive p(shape, kA, kF, phase, mean);
+      const double shift = phase / (kTwoPi * kF);
+      for (double t : {0.0, 1.1e-3, 6.3e-3, 0.0179, -0.0042}) {
+        if (distance_to_kink(shape, fraction(p, t)) < 1e-9) continue;
+        const double tol = position_rounding(p, t) + position_rounding(d, t + shift);
+        EXPECT_NEAR(p.position(t), d.position(t + shift), tol)
+            << annulus::drive_shape_name(shape) << " phase " << phase << " t " << t;
+        EXPECT_NEAR(p.velocity(t), d.velocity(t + shift), kTwoPi * kF * tol);
+      }
+    }
+  }
+  const BaseDrive saw(DriveShape::Sawtooth, kDyA, kDyF, 0.5 * kPi);
+  EXPECT_NEAR(saw.position(0.0), kDyA, 8.0 * DBL_EPSILON);
+  const BaseDrive sine(DriveShape::Sine, kDyA, kDyF, 0.5 * kPi);
+  EXPECT_NEAR(sine.position(0.0), kDyA, 8.0 * DBL_EPSILON);
+  EXPECT_NEAR(sine.velocity(0.0), 0.0, 1e-12);
+  // Phase pi: the sawtooth at the mean falling; the ramp has just jumped.
+  const BaseDrive saw_pi(DriveShape::Sawtooth, kDyA, kDyF, kPi);
+  EXPECT_NEAR(saw_pi.position(0.0), 0.0, 8.0 * DBL_EPSILON);
+  EXPECT_LT(saw_pi.velocity(0.0), 0.0);
+  const BaseDrive ramp_pi(DriveShape::Ramp, kDyA, kDyF, kPi);
+  EXPECT_EQ(ramp_pi.position(0.0), -kDyA);
+  // The ramp rises over the whole period from the mean at phase 0, so at
+  // phase pi/2 (a quarter period later) it is half-way up, not at the top:
+  // the header's "at phase pi/2 it is at the top" holds for sawtooth and
+  // sine only (a ramp at the top at pi/2 could not be at the mean at 0).
+  const BaseDrive ramp_half(DriveShape::Ramp, kDyA, kDyF, 0.5 * kPi);
+  EXPECT_EQ(ramp_half.position(0.0), 0.5 * kDyA);
+}
+
+TEST(Drive, MeanHeightShiftsPositionOnly)
+{
+  for (DriveShape shape : kShapes) {
+    const BaseDrive d0(shape, kA, kF, 0.9, 0.0);
+    const BaseDrive d1(shape, kA, kF, 0.9, 0.0375);
+    for (double t : {0.0, 2.3e-3, 0.0111, -0.0061}) {
+      EXPECT_NEAR(d1.position(t) - d0.position(t), 0.0375, 8.0 * DBL_EPSILON * 0.0375);
+      EXPECT_EQ(d1.velocity(t), d0.velocity(t));
+    }
+  }
+}
+
+// Sample densely across several periods: the position never jumps by more
+// than peak_speed * dt (the sawtooth attains it inside its pieces), and stays
+// within [-A, A] about the mean.
+TEST(Drive, SawtoothAndSineAreContinuous)
+{
+  for (DriveShape shape : {DriveShape::Sawtooth, DriveShape::Sine}) {
+    const BaseDrive d(shape, kA, kF, 0.37, 0.002);
+    const double dt = 1.0 / (kF * 997.0);
+    const double t0 = -2.01 / kF;
+    double biggest = 0.0;
+    for (int i = 0; i < 997 * 6; ++i) {
+      const double t = t0 + i * dt;
+      const double z0 = d.position(t), z1 = d.position(t + dt);
+      const double tol = position_rounding(d, t) + position_rounding(d, t + dt);
+      EXPECT_LE(std::fabs(z1 - z0), d.peak_speed() * dt + tol)
+          << annulus::drive_shape_name(shape) << " t = " << t;
+      EXPECT_LE(std::fabs(z0 - 0.002), kA + tol);
+      biggest = std::max(biggest, std::fabs(z1 - z0));
+    }
+    // The bound is tight: the steepest step is close to peak_speed * dt
+    // (sine: the best sampled step is 2 sin(d/2) cos(e) with d = 2 pi/997
+    // and |e| <= d/2, so it falls short by at most d^2/24 + d^2/8 < 7e-6).
+    EXPECT_GT(biggest, d.peak_speed() * dt * (1.0 - 1e-5));
+  }
+}
+
+// Inside the pieces the velocity is the slope of the position. Central
+// differences with h = 1e-4 P: exact for linear pieces up to rounding
+// (2 kRound / 2h); for the sine the truncation error is v''' h^2 / 6 with
+// |v'''| <= (2 pi f)^3 A.
+TEST(Drive, VelocityIsSlopeOfPosition)
+{
+  for (DriveShape shape : kShapes) {
+    const BaseDrive d(shape, kA, kF, -0.8, 0.01);
+    const double h = 1.0e-4 / kF;
+    for (int i = 0; i < 400; ++i) {
+      const double t = -0.05 + i * 0.000317;
+      if (distance_to_kink(shape, fraction(d, t)) < 2.0 * h * kF) continue;
+      const double slope = (d.position(t + h) - d.position(t - h)) / (2.0 * h);
+      double tol = (position_rounding(d, t + h) + position_rounding(d, t - h)) / (2.0 * h);
+      if (shape == DriveShape::Sine) tol += std::pow(kTwoPi * kF, 3) * kA * h * h / 6.0;
+      EXPECT_NEAR(d.velocity(t), slope, tol) << annulus::drive_shape_name(shape) << " t " << t;
+    }
+  }
+}
+
+TEST(Drive, Periodicity)
+{
+  for (DriveShape shape : kShapes) {
+    const BaseDrive d(shape, kA, kF, 2.2, -0.001);
+    const double P = d.period();
+    for (double t : {0.0013, 0.0071, 0.0149, 0.0188}) {
+      if (distance_to_kink(shape, fraction(d, t)) < 1e-6) continue;
+      for (int n : {-7, -2, -1, 1, 3, 10, 100}) {
+        const double tn = t + n * P;
+        const double tol = position_rounding(d, t) + position_rounding(d, tn);
+        EXPECT_NEAR(d.position(tn), d.position(t), tol)
+            << annulus::drive_shape_name(shape) << " n " << n;
+        EXPECT_NEAR(d.velocity(tn), d.velocity(t), kTwoPi * kF * tol);
+      }
+    }
+  }
+}
+
+// Negative times follow the same formulas: with phase 0 the sawtooth, the
+// ramp (away from its jump) and the sine are odd in t, their velocity even.
+TEST(Drive, NegativeTimes)
+{
+  for (DriveShape shape : kShapes) {
+    const BaseDrive d(shape, kA, kF);
+    for (double t : {0.0007, 0.0031, 0.0052, 0.0093, 0.0137, 0.0311}) {
+      if (distance_to_kink(shape, fraction(d, t)) < 1e-6) continue;
+      const double tol = 2.0 * position_rounding(d, t);
+      EXPECT_NEAR(d.position(-t), -d.position(t), tol) << annulus::drive_shape_name(shape);
+      EXPECT_NEAR(d.velocity(-t), d.velocity(t), kTwoPi * kF * tol);
+    }
+    // Just below zero, where f t + phase/2pi rounds the fraction up to 1.
+    for (double t : {-1.0e-300, -1.0e-18, -1.0e-13}) {
+      EXPECT_NEAR(d.position(t), d.velocity(0.0) * t, position_rounding(d, t));
+      EXPECT_GT(d.velocity(t), 0.0);
+    }
+  }
+  const BaseDrive saw(DriveShape::Sawtooth, kDyA, kDyF);
+  EXPECT_EQ(saw.position(-0.25 / kDyF), -kDyA);
+  EXPECT_EQ(saw.position(-0.75 / kDyF), kDyA);
+  EXPECT_EQ(saw.position(-1.125 / kDyF), -0.5 * kDyA);
+  const BaseDrive ramp(DriveShape::Ramp, kDyA, kDyF);
+  EXPECT_EQ(ramp.position(-0.5 / kDyF), -kDyA);    // s = 1/2: just jumped
+  EXPECT_EQ(ramp.position(-0.25 / kDyF), -0.5 * kDyA);
+}
+
+TEST(Drive, PeakSpeed)
+{
+  const BaseDrive saw(DriveShape::Sawtooth, kA, kF);
+  const BaseDrive ramp(DriveShape::Ramp, kA, kF);
+  const BaseDrive sine(DriveShape::Sine, kA, kF);
+  EXPECT_DOUBLE_EQ(saw.peak_speed(), 4.0 * kA * kF);
+  EXPECT_DOUBLE_EQ(ramp.peak_speed(), 2.0 * kA * kF);
+  EXPECT_DOUBLE_EQ(sine.peak_speed(), kTwoPi * kA * kF);
+  // peak_speed is the largest |velocity| over a period, also for a negative
+  // amplitude (an inverted drive); the sine's maximum is sampled at s = 0.
+  for (double amplitude : {kA, -kA}) {
+    for (DriveShape shape : kShapes) {
+      const BaseDrive d(shape, amplitude, kF, 0.0);
+      double vmax = 0.0;
+      for (int i = 0; i < 1000; ++i) vmax = std::max(vmax, std::fabs(d.velocity(i * 1e-3 / kF)));
+      EXPECT_GT(d.peak_speed(), 0.0);
+      EXPECT_NEAR(vmax, d.peak_speed(), 1e-12 * d.peak_speed())
+          << annulus::drive_shape_name(shape) << " A " << amplitude;
+    }
+  }
+}
+
+// PHYSICS.md section 3: mean |v_b| over a period is 4 A f for the sawtooth
+// and (2/pi) A omega for the sine. Midpoint rule with N = 4000 cells: the
+// kinks of |cos| at s = 1/4, 3/4 fall on cell boundaries, so the error is at
+// most max|f''| / (24 N^2) = 2 pi A f (2 pi)^2 / (24 N^2); the sawtooth's and
+// the ramp's |v| are constant and exact up to rounding.
+TEST(Drive, MeanAbsoluteSpeedOverAPeriod)
+{
+  const int N = 4000;
+  auto mean_abs_speed = [N](const BaseDrive &d) {
+    double sum = 0.0;
+    for (int i = 0; i < N; ++i) sum += std::fabs(d.velocity((i + 0.5) / N * d.period()));
+    return sum / N;
+  };
+  const double omega = kTwoPi * kF;
+  const double sine_tol = kTwoPi * kA * kF * kTwoPi * kTwoPi / (24.0 * N * N);
+  EXPECT_NEAR(mean_abs_speed(BaseDrive(DriveShape::Sawtooth, kA, kF)), 4.0 * kA * kF,
+              1e-12 * kA * kF);
+  EXPECT_NEAR(mean_abs_speed(BaseDrive(DriveShape::Ramp, kA, kF)), 2.0 * kA * kF, 1e-12 * kA * kF);
+  EXPECT_NEAR(mean_abs_speed(BaseDrive(DriveShape::Sine, kA, kF)), (2.0 / kPi) * kA * omega,
+              sine_tol);
+  // The equivalence 4 A f = (2/pi) A' omega: a sine of amplitude
+  // A' = 4 A f pi / (2 omega) (which is A itself) has the sawtooth's mean |v|.
+  const double a_sine = 4.0 * kA * kF * kPi / (2.0 * omega);
+  EXPECT_NEAR(mean_abs_speed(BaseDrive(DriveShape::Sine, a_sine, kF)),
+              mean_abs_speed(BaseDrive(DriveShape::Sawtooth, kA, kF)), sine_tol + 1e-12 * kA * kF);
+}

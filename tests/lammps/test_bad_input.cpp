@@ -1,0 +1,708 @@
+// Malformed input to fix annulus/base and fix annulus/wall.
+//
+// Every bad line must end in a LAMMPS ERROR whose headline (the first line of
+// the message, without the "(file:line)" location) names the style and the
+// offending value or the problem; no crash, no hang, nothing silently
+// accepted. After the error the same LAMMPS instance must still take a
+// correct line where LAMMPS allows it. Correct lines, including energy
+// injecting walls (restitution > 1), must be accepted.
+//
+// Only the headline is searched: LAMMPS appends the echoed input line to the
+// message, which would otherwise contain the offending word in every case.
+
+#include "lammps_session.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <csignal>
+#include <cstring>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using annulus_test::granular_box;
+using annulus_test::LammpsSession;
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// A watchdog: a case that hangs ends the program with its name instead of
+// blocking the test run.
+
+constexpr unsigned kCaseTimeoutSeconds = 120;
+const char *volatile current_case = "(none)";
+
+extern "C" void on_watchdog(int)
+{
+  const char prefix[] = "\ntest_bad_input: HANG: case '";
+  const char suffix[] = "' did not finish in time\n";
+  const char *name = current_case;
+  ssize_t ignored = write(STDERR_FILENO, prefix, sizeof(prefix) - 1);
+  ignored = write(STDERR_FILENO, name, strlen(name));
+  ignored = write(STDERR_FILENO, suffix, sizeof(suffix) - 1);
+  (void) ignored;
+  _exit(3);
+}
+
+class Watchdog {
+ public:
+  explicit Watchdog(const char *name)
+  {
+    current_case = name;
+    std::signal(SIGALRM, on_watchdog);
+    alarm(kCaseTimeoutSeconds);
+  }
+  ~Watchdog()
+  {
+    alarm(0);
+    current_case = "(none)";
+  }
+  Watchdog(const Watchdog &) = delete;
+  Watchdog &operator=(const Watchdog &) = delete;
+};
+
+// ---------------------------------------------------------------------------
+// Set-up lines.
+
+// Grains of 4 mm diameter; stiffness and timestep resolve a contact well.
+constexpr double kHalfWidth = 0.2;
+constexpr double kZlo = -0.05;
+constexpr double kZhi = 0.3;
+constexpr double kStiffness = 1000.0;
+constexpr double kGrainRestitution = 0.9;
+constexpr double kTimestep = 1.0e-5;
+
+std::string box()
+{
+  return granular_box(kHalfWidth, kZlo, kZhi, kStiffness, kGrainRestitution, kTimestep);
+}
+
+// The granular box with another boundary ("p f f", ...).
+std::string box_with_boundary(const std::string &boundary)
+{
+  std::string lines = box();
+  const std::string fixed = "boundary f f f";
+  const auto at = lines.find(fixed);
+  if (at == std::string::npos) return "error: granular_box has no '" + fixed + "' line\n";
+  return lines.replace(at, fixed.size(), "boundary " + boundary);
+}
+
+// A box of point particles without radius, rmass, omega or torque.
+std::string atomic_box()
+{
+  return "units si\n"
+         "atom_style atomic\n"
+         "boundary f f f\n"
+         "region box block -0.2 0.2 -0.2 0.2 -0.05 0.3\n"
+         "create_box 1 box\n"
+         "mass 1 1.0e-4\n";
+}
+
+// One grain of diameter 4 mm; grains must be created in ID order 1, 2, ...
+std::string grain(int id, double x, double y, double z, double diameter = 0.004)
+{
+  return "create_atoms 1 single " + std::to_string(x) + " " + std::to_string(y) + " " +
+         std::to_string(z) + " units box\n" + "set atom " + std::to_string(id) + " diameter " +
+         std::to_string(diameter) + " density 2500\n";
+}
+
+// Correct fix lines (the ones a bad line is a corruption of).
+const std::string kBase = "fix b all annulus/base granular hooke 1000 0.9 drive sine 0.001 50\n";
+const std::string kWall = "fix w all annulus/wall granular hooke 1000 0.9 inner 0.05 outer 0.1\n";
+const std::string kBaseAndRun = kBase + "run 0\n";
+const std::string kWallAndRun = kWall + "run 0\n";
+
+// A grain well inside the annulus of kWall, above the base of kBase.
+const std::string kGoodGrain = grain(1, 0.075, 0.0, 0.01);
+
+// ---------------------------------------------------------------------------
+// The table.
+
+struct BadCase {
+  const char *name;                     // test name suffix
+  std::string setup;                    // lines that must pass first
+  std::string bad;                      // lines that must fail
+  std::vector<std::string> expected;    // substrings of the error headline (case-insensitive)
+  std::string recovery;                 // lines that must pass afterwards ("" = none)
+};
+
+void PrintTo(const BadCase &c, std::ostream *os)
+{
+  *os << c.name;
+}
+
+std::string base_line(const std::string &args)
+{
+  return "fix b all annulus/base " + args + "\n";
+}
+std::string wall_line(const std::string &args)
+{
+  return "fix w all annulus/wall " + args + "\n";
+}
+
+const std::string kModel = "granular hooke 1000 0.9 ";
+const std::string kDrive = " drive sine 0.001 50";
+const std::string kRadii = " inner 0.05 outer 0.1";
+
+std::vector<BadCase> bad_cases()
+{
+  const std::string B = "annulus/base", W = "annulus/wall";
+  std::vector<BadCase> cases = {
+      // ---- annulus/base: the contact model (shared parser) ----
+      {"base_no_arguments", box(), base_line(""), {B, "missing argument"}, kBaseAndRun},
+      {"base_missing_granular",
+       box(),
+       base_line("hooke 1000 0.9" + kDrive),
+       {B, "'granular'", "'hooke'"},
+       kBaseAndRun},
+      {"base_granular_without_model",
+       box(),
+       base_line("granular"),
+       {B, "missing normal contact model"},
+       kBaseAndRun},
+      {"base_unsupported_normal",
+       box(),
+       base_line("granular jkr 1000 0.9 0.3 0" + kDrive),
+       {B, "unsupported normal contact model", "'jkr'"},
+       kBaseAndRun},
+      {"base_normal_missing_coefficient",
+       box(),
+       base_line("granular hooke 1000"),
+       {B, "hooke", "needs 2 coefficients"},
+       kBaseAndRun},
+      {"base_stiffness_not_number",
+       box(),
+       base_line("granular hooke stiff 0.9" + kDrive),
+       {B, "stiffness", "must be a number", "'stiff'"},
+       kBaseAndRun},
+      {"base_stiffness_negative",
+       box(),
+       base_line("granular hooke -1000 0.9" + kDrive),
+       {B, "stiffness", "> 0", "'-1000'"},
+       kBaseAndRun},
+      {"base_restitution_zero",
+       box(),
+       base_line("granular hooke 1000 0" + kDrive),
+       {B, "restitution", "> 0", "'0'"},
+       kBaseAndRun},
+      {"base_restitution_negative",
+       box(),
+       base_line("granular hooke 1000 -0.5" + kDrive),
+       {B, "restitution", "> 0", "'-0.5'"},
+       kBaseAndRun},
+      {"base_restitution_not_number",
+       box(),
+       base_line("granular hooke 1000 e" + kDrive),
+       {B, "restitution", "must be a number", "'e'"},
+       kBaseAndRun},
+      {"base_hertz_material_missing_poisson",
+       box(),
+       base_line("granular hertz/material 1e7 0.9" + kDrive),
+       {B, "poisson", "'drive'"},
+       kBaseAndRun},
+      {"base_hertz_material_poisson_out_of_range",
+       box(),
+       base_line("granular hertz/material 1e7 0.9 1.5" + kDrive),
+       {B, "poisson", "1.5"},
+       kBaseAndRun},
+      {"base_unsupported_damping",
+       box(),
+       base_line(kModel + "damping viscoelastic" + kDrive),
+       {B, "unsupported damping model", "'viscoelastic'"},
+       kBaseAndRun},
+      {"base_unsupported_tangential",
+       box(),
+       base_line(kModel + "tangential hooke 0 0" + kDrive),
+       {B, "unsupported tangential model", "'hooke'"},
+       kBaseAndRun},
+      {"base_tangential_without_name",
+       box(),
+       base_line(kModel + "tangential"),
+       {B, "missing model name", "'tangential'"},
+       kBaseAndRun},
+      {"base_tangential_too_few_coefficients",
+       box(),
+       base_line(kModel + "tangential linear_history 1000 0.5"),
+       {B, "linear_history", "needs 3 coefficients"},
+       kBaseAndRun},
+      {"base_tangential_coefficient_not_number",
+       box(),
+       base_line(kModel + "tangential linear_nohistory abc 0.5" + kDrive),
+       {B, "tangential linear_nohistory coefficient", "must be a number", "'abc'"},
+       kBaseAndRun},
+      {"base_tangential_negative_friction",
+       box(),
+       base_line(kModel + "tangential linear_nohistory 0 -0.5" + kDrive),
+       {B, "-0.5"},
+       kBaseAndRun},
+      {"base_unsupported_rolling",
+       box(),
+       base_line(kModel + "rolling spring 1 1 1" + kDrive),
+       {B, "unsupported rolling model", "'spring'"},
+       kBaseAndRun},
+      {"base_unsupported_twisting",
+       box(),
+       base_line(kModel + "twisting tors 1 1" + kDrive),
+       {B, "unsupported twisting model", "'tors'"},
+       kBaseAndRun},
+      {"base_heat_model",
+       box(),
+       base_line(kModel + "heat area 1" + kDrive),
+       {B, "heat"},
+       kBaseAndRun},
+
+      // ---- annulus/base: the drive ----
+      {"base_missing_drive",
+       box(),
+       base_line("granular hooke 1000 0.9"),
+       {B, "'drive", "end of line"},
+       kBaseAndRun},
+      {"base_other_word_instead_of_drive",
+       box(),
+       base_line("granular hooke 1000 0.9 vibrate sine 0.001 50"),
+       {B, "'drive", "'vibrate'"},
+       kBaseAndRun},
+      {"base_drive_too_few_values",
+       box(),
+       base_line(kModel + "drive sine 0.001"),
+       {B, "'drive' needs a shape, an amplitude and a frequency"},
+       kBaseAndRun},
+      {"base_unknown_drive",
+       box(),
+       base_line(kModel + "drive square 0.001 50"),
+       {B, "unknown drive shape", "'square'"},
+       kBaseAndRun},
+      {"base_amplitude_negative",
+       box(),
+       base_line(kModel + "drive sine -0.001 50"),
+       {B, "amplitude", ">= 0", "'-0.001'"},
+       kBaseAndRun},
+      {"base_amplitude_not_number",
+       box(),
+       base_line(kModel + "drive sawtooth big 50"),
+       {B, "amplitude", "must be a number", "'big'"},
+       kBaseAndRun},
+      {"base_frequency_zero",
+       box(),
+       base_line(kModel + "drive ramp 0.001 0"),
+       {B, "frequency", "> 0", "'0'"},
+       kBaseAndRun},
+      {"base_frequency_negative",
+       box(),
+       base_line(kModel + "drive sine 0.001 -50"),
+       {B, "frequency", "> 0", "'-50'"},
+       kBaseAndRun},
+      {"base_frequency_not_number",
+       box(),
+       base_line(kModel + "drive sine 0.001 fifty"),
+       {B, "frequency", "must be a number", "'fifty'"},
+       kBaseAndRun},
+      {"base_frequency_infinite",
+       box(),
+       base_line(kModel + "drive sine 0.001 1e999"),
+       {B, "frequency", "finite", "'1e999'"},
+       kBaseAndRun},
+      {"base_phase_missing_value",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 phase"),
+       {B, "missing value", "phase"},
+       kBaseAndRun},
+      {"base_phase_not_number",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 phase x"),
+       {B, "phase", "must be a number", "'x'"},
+       kBaseAndRun},
+      {"base_zero_not_number",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 zero top"),
+       {B, "zero", "must be a number", "'top'"},
+       kBaseAndRun},
+      {"base_time_origin_missing_value",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 time_origin"),
+       {B, "missing value", "time_origin"},
+       kBaseAndRun},
+      {"base_impact_speed_zero",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 impact_speed 0"),
+       {B, "impact_speed", "> 0", "'0'"},
+       kBaseAndRun},
+      {"base_impact_speed_negative",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 impact_speed -2"),
+       {B, "impact_speed", "'-2'"},
+       kBaseAndRun},
+      {"base_unknown_keyword",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 amplitude 3"),
+       {B, "unknown keyword", "'amplitude'"},
+       kBaseAndRun},
+      {"base_wall_keyword",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 outer 0.1"),
+       {B, "unknown keyword", "'outer'"},
+       kBaseAndRun},
+
+      // ---- annulus/base: the system ----
+      {"base_periodic_z", box_with_boundary("f f p"), kBase, {B, "periodic z"}, kWallAndRun},
+      {"base_atom_style_atomic",
+       atomic_box(),
+       kBase,
+       {B, "radius", "rmass", "atom_style sphere"},
+       "fix n all nve\nrun 0\n"},
+      {"base_grain_below_base",
+       box() + kGoodGrain + grain(2, 0.075, 0.02, -0.02),
+       kBase + "run 1\n",
+       {B, "atom 2 ", "below the base"},
+       "set atom 2 z 0.01\nrun 1\n"},
+
+      // ---- annulus/wall: the contact model (shared parser) ----
+      {"wall_no_arguments", box(), wall_line(""), {W, "missing argument"}, kWallAndRun},
+      {"wall_missing_granular",
+       box(),
+       wall_line(kRadii),
+       {W, "'granular'", "'inner'"},
+       kWallAndRun},
+      {"wall_unsupported_normal",
+       box(),
+       wall_line("granular dmt 1000 0.9 0.3 0" + kRadii),
+       {W, "unsupported normal contact model", "'dmt'"},
+       kWallAndRun},
+      {"wall_restitution_zero",
+       box(),
+       wall_line("granular hertz 1e6 0" + kRadii),
+       {W, "restitution", "> 0", "'0'"},
+       kWallAndRun},
+      {"wall_unsupported_damping",
+       box(),
+       wall_line(kModel + "damping tsuji" + kRadii),
+       {W, "unsupported damping model", "'tsuji'"},
+       kWallAndRun},
+      {"wall_unsupported_tangential",
+       box(),
+       wall_line(kModel + "tangential linear_nohistry 0 0" + kRadii),
+       {W, "unsupported tangential model", "'linear_nohistry'"},
+       kWallAndRun},
+      {"wall_mindlin_null_stiffness_with_hooke",
+       box(),
+       wall_line(kModel + "tangential mindlin NULL 1.0 0.5" + kRadii),
+       {W, "mindlin"},
+       kWallAndRun},
+
+      // ---- annulus/wall: radii ----
+      {"wall_missing_inner",
+       box(),
+       wall_line(kModel + "outer 0.1"),
+       {W, "missing 'inner"},
+       kWallAndRun},
+      {"wall_missing_outer",
+       box(),
+       wall_line(kModel + "inner 0.05"),
+       {W, "missing 'outer"},
+       kWallAndRun},
+      {"wall_missing_both_radii",
+       box(),
+       wall_line("granular hooke 1000 0.9"),
+       {W, "missing 'inner"},
+       kWallAndRun},
+      {"wall_inner_missing_value",
+       box(),
+       wall_line(kModel + "outer 0.1 inner"),
+       {W, "missing value", "inner radius"},
+       kWallAndRun},
+      {"wall_outer_missing_value",
+       box(),
+       wall_line(kModel + "inner 0.05 outer"),
+       {W, "missing value", "outer radius"},
+       kWallAndRun},
+      {"wall_inner_not_number",
+       box(),
+       wall_line(kModel + "inner small outer 0.1"),
+       {W, "inner radius", "must be a number", "'small'"},
+       kWallAndRun},
+      {"wall_inner_negative",
+       box(),
+       wall_line(kModel + "inner -0.01 outer 0.1"),
+       {W, "inner radius", ">= 0", "'-0.01'"},
+       kWallAndRun},
+      {"wall_outer_zero",
+       box(),
+       wall_line(kModel + "inner none outer 0"),
+       {W, "outer radius", "> 0", "'0'"},
+       kWallAndRun},
+      {"wall_outer_negative",
+       box(),
+       wall_line(kModel + "inner none outer -0.1"),
+       {W, "outer radius", "> 0", "'-0.1'"},
+       kWallAndRun},
+      {"wall_inner_equals_outer",
+       box(),
+       wall_line(kModel + "inner 0.1 outer 0.1"),
+       {W, "inner radius 0.1", "smaller than outer radius 0.1"},
+       kWallAndRun},
+      {"wall_inner_above_outer",
+       box(),
+       wall_line(kModel + "inner 0.2 outer 0.1"),
+       {W, "inner radius 0.2", "smaller than outer radius 0.1"},
+       kWallAndRun},
+
+      // ---- annulus/wall: keywords ----
+      {"wall_inner_restitution_zero",
+       box(),
+       wall_line(kModel + kRadii + " restitution/inner 0"),
+       {W, "inner-wall restitution", "> 0", "'0'"},
+       kWallAndRun},
+      {"wall_outer_restitution_negative",
+       box(),
+       wall_line(kModel + kRadii + " restitution/outer -1"),
+       {W, "outer-wall restitution", "> 0", "'-1'"},
+       kWallAndRun},
+      {"wall_lid_restitution_not_number",
+       box(),
+       wall_line(kModel + kRadii + " lid 0.25 restitution/lid high"),
+       {W, "lid restitution", "must be a number", "'high'"},
+       kWallAndRun},
+      {"wall_inner_stiffness_zero",
+       box(),
+       wall_line(kModel + kRadii + " stiffness/inner 0"),
+       {W, "inner-wall stiffness", "> 0", "'0'"},
+       kWallAndRun},
+      {"wall_outer_stiffness_negative",
+       box(),
+       wall_line(kModel + kRadii + " stiffness/outer -5"),
+       {W, "outer-wall stiffness", "> 0", "'-5'"},
+       kWallAndRun},
+      {"wall_lid_stiffness_missing_value",
+       box(),
+       wall_line(kModel + kRadii + " lid 0.25 stiffness/lid"),
+       {W, "missing value", "lid stiffness"},
+       kWallAndRun},
+      {"wall_axis_one_value",
+       box(),
+       wall_line(kModel + kRadii + " axis 0.0"),
+       {W, "missing value", "axis y0"},
+       kWallAndRun},
+      {"wall_axis_not_number",
+       box(),
+       wall_line(kModel + kRadii + " axis centre 0.0"),
+       {W, "axis x0", "must be a number", "'centre'"},
+       kWallAndRun},
+      {"wall_lid_not_number",
+       box(),
+       wall_line(kModel + kRadii + " lid top"),
+       {W, "lid height", "must be a number", "'top'"},
+       kWallAndRun},
+      {"wall_impact_speed_negative",
+       box(),
+       wall_line(kModel + kRadii + " impact_speed -1"),
+       {W, "impact_speed", "> 0", "'-1'"},
+       kWallAndRun},
+      {"wall_unknown_keyword",
+       box(),
+       wall_line(kModel + kRadii + " radius 0.1"),
+       {W, "unknown keyword", "'radius'"},
+       kWallAndRun},
+      {"wall_base_keyword",
+       box(),
+       wall_line(kModel + kRadii + " drive sine 0.001 50"),
+       {W, "unknown keyword", "'drive'"},
+       kWallAndRun},
+
+      // ---- annulus/wall: the system ----
+      {"wall_periodic_x", box_with_boundary("p f f"), kWall, {W, "periodic x"}, kBaseAndRun},
+      {"wall_periodic_y", box_with_boundary("f p f"), kWall, {W, "periodic", "y"}, kBaseAndRun},
+      {"wall_atom_style_atomic",
+       atomic_box(),
+       kWall,
+       {W, "radius", "rmass", "atom_style sphere"},
+       "fix n all nve\nrun 0\n"},
+      {"wall_grain_outside_outer_wall",
+       box() + kGoodGrain + grain(2, 0.15, 0.0, 0.01),
+       kWall + "run 1\n",
+       {W, "atom 2 ", "outside the annulus"},
+       "set atom 2 x 0.07 y 0.03\nrun 1\n"},
+      {"wall_grain_inside_inner_wall",
+       box() + kGoodGrain + grain(2, 0.0, 0.01, 0.01),
+       kWall + "run 1\n",
+       {W, "atom 2 ", "outside the annulus"},
+       "set atom 2 x -0.07 y -0.03\nrun 1\n"},
+      {"wall_grain_above_lid",
+       box() + kGoodGrain + grain(2, -0.075, 0.0, 0.27),
+       wall_line(kModel + kRadii + " lid 0.25") + "run 1\n",
+       {W, "atom 2 ", "above the lid"},
+       "set atom 2 z 0.2\nrun 1\n"},
+      {"wall_annulus_narrower_than_grain",
+       box() + grain(1, 0.051, 0.0, 0.01),
+       wall_line(kModel + "inner 0.05 outer 0.052") + "run 0\n",
+       {W, "narrower than a grain", "0.002"},
+       "unfix w\nset atom 1 x 0.075\n" + kWallAndRun},
+  };
+  return cases;
+}
+
+// ---------------------------------------------------------------------------
+
+std::string lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// First line of a LAMMPS error message without the "(file:line)" location.
+std::string headline(const std::string &message)
+{
+  std::string first = message.substr(0, message.find('\n'));
+  const auto location = first.rfind(" (");
+  if (location != std::string::npos && !first.empty() && first.back() == ')') first.erase(location);
+  return first;
+}
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, IsAnErrorNamingTheProblem)
+{
+  const BadCase &c = GetParam();
+  Watchdog watchdog(c.name);
+  LammpsSession lmp;
+  const std::string setup_error = lmp.error_of(c.setup);
+  ASSERT_EQ(setup_error, "") << "set-up of the case failed";
+
+  const std::string message = lmp.error_of(c.bad);
+  ASSERT_NE(message, "") << "bad input was silently accepted:\n" << c.bad;
+  const std::string head = headline(message);
+  RecordProperty("error", head);    // in --gtest_output=xml, for review
+  EXPECT_EQ(head.rfind("ERROR", 0), 0u) << "not an ERROR: " << message;
+  for (const auto &word : c.expected) {
+    EXPECT_NE(lower(head).find(lower(word)), std::string::npos)
+        << "the error does not name '" << word << "'\n  input:  " << c.bad << "  actual: " << head;
+  }
+
+  if (!c.recovery.empty()) {
+    EXPECT_EQ(lmp.error_of(c.recovery), "")
+        << "LAMMPS is not usable after the error; recovery lines:\n"
+        << c.recovery;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixes, BadInput, ::testing::ValuesIn(bad_cases()),
+                         [](const ::testing::TestParamInfo<BadCase> &info) {
+                           return std::string(info.param.name);
+                         });
+
+// ---------------------------------------------------------------------------
+// The table has enough cases.
+
+TEST(BadInputTable, HasAtLeast25DistinctCases)
+{
+  const auto cases = bad_cases();
+  EXPECT_GE(cases.size(), 25u);
+  std::vector<std::string> names;
+  for (const auto &c : cases) names.emplace_back(c.name);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end()) << "duplicate case name";
+}
+
+// ---------------------------------------------------------------------------
+// Controls: correct lines are accepted, so that the bad cases can fail.
+
+TEST(GoodInput, MinimalLinesAreAccepted)
+{
+  Watchdog watchdog("GoodInput.MinimalLinesAreAccepted");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+  EXPECT_EQ(lmp.error_of(kBase + kWall + "run 100\n"), "");
+  EXPECT_EQ(lmp.natoms(), 1);
+}
+
+TEST(GoodInput, EveryKeywordIsAccepted)
+{
+  Watchdog watchdog("GoodInput.EveryKeywordIsAccepted");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+  const std::string base =
+      "fix b all annulus/base granular hooke 1000 0.9 damping coeff_restitution "
+      "tangential linear_history 1000 0.5 0.3 rolling sds 100 10 0.1 twisting marshall "
+      "limit_damping drive sawtooth 0.001 50 phase 0.25 zero 0.0 time_origin 0 "
+      "impact_speed 0.3\n";
+  const std::string wall =
+      "fix w all annulus/wall granular hertz 1e6 0.9 tangential mindlin 1000 0.5 0.3 "
+      "inner 0.05 outer 0.1 restitution/inner 0.8 restitution/outer 0.85 restitution/lid 0.9 "
+      "stiffness/inner 2e6 stiffness/outer 2e6 stiffness/lid 1.5e6 axis 0 0 lid 0.25 "
+      "impact_speed 0.5\n";
+  EXPECT_EQ(lmp.error_of(base + wall + "run 100\n"), "");
+}
+
+TEST(GoodInput, NoInnerWallIsAccepted)
+{
+  Watchdog watchdog("GoodInput.NoInnerWallIsAccepted");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + grain(1, 0.0, 0.0, 0.01)), "");
+  EXPECT_EQ(lmp.error_of(kBase + wall_line(kModel + "inner none outer 0.1") + "run 100\n"), "");
+}
+
+TEST(GoodInput, HertzMaterialIsAccepted)
+{
+  Watchdog watchdog("GoodInput.HertzMaterialIsAccepted");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+  EXPECT_EQ(lmp.error_of(base_line("granular hertz/material 1e7 0.9 0.3" + kDrive) +
+                         wall_line("granular hertz/material 1e7 0.9 0.3" + kRadii) + "run 100\n"),
+            "");
+}
+
+// Walls that inject energy (restitution > 1) are legal input.
+TEST(GoodInput, EnergyInjectingWallsAreAccepted)
+{
+  Watchdog watchdog("GoodInput.EnergyInjectingWallsAreAccepted");
+  LammpsSession lmp;
+  // Grains just off the base and the walls, moving, so that every surface is hit.
+  ASSERT_EQ(lmp.error_of(box() + grain(1, 0.0979, 0.0, 0.0021) + grain(2, -0.0521, 0.0, 0.0021) +
+                         grain(3, 0.0, 0.075, 0.2479) + "velocity all set 0.05 0.05 0.05\n"),
+            "");
+  EXPECT_EQ(lmp.error_of("fix b all annulus/base granular hooke 1000 1.2 drive sine 0.001 50\n"),
+            "");
+  EXPECT_EQ(lmp.error_of("fix w all annulus/wall granular hooke 1000 0.9 inner 0.05 outer 0.1 "
+                         "restitution/inner 1.2 restitution/outer 1.2 lid 0.25 "
+                         "restitution/lid 1.2\n"),
+            "");
+  EXPECT_EQ(lmp.error_of("run 2000\n"), "");
+  EXPECT_EQ(lmp.natoms(), 3);
+}
+
+TEST(GoodInput, EnergyInjectingHertzIsAccepted)
+{
+  Watchdog watchdog("GoodInput.EnergyInjectingHertzIsAccepted");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+  EXPECT_EQ(lmp.error_of(base_line("granular hertz 1e6 1.2" + kDrive) +
+                         wall_line("granular hertz 1e6 1.2" + kRadii) + "run 100\n"),
+            "");
+}
+
+// One instance takes a series of bad lines, each followed by nothing, and then
+// the correct lines still work.
+TEST(Recovery, CorrectLinesWorkAfterManyErrors)
+{
+  Watchdog watchdog("Recovery.CorrectLinesWorkAfterManyErrors");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+  int errors = 0;
+  for (const auto &c : bad_cases()) {
+    if (c.setup != box()) continue;    // cases that need their own set-up
+    if (!lmp.error_of(c.bad).empty()) {
+      ++errors;
+    } else {
+      // Accepted (a failure reported by BadInput): remove it, since LAMMPS
+      // cannot survive a failed replacement of an existing fix.
+      lmp.error_of("unfix b");
+      lmp.error_of("unfix w");
+    }
+  }
+  EXPECT_GT(errors, 25);
+  EXPECT_EQ(lmp.error_of(kBase + kWall + "run 100\n"), "");
+}
+
+}    // namespace

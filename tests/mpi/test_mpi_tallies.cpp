@@ -1,0 +1,185 @@
+// Run under mpirun -np 2. The same bed on two ranks (split across the
+// annulus) and on one rank: identical tallies over the first steps (to
+// round-off), and the same mean base power and wall dissipation over a long
+// run, within the block-averaging error bars.
+#include "scenes.h"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using namespace annulus_test;
+
+namespace {
+
+int rank()
+{
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  return me;
+}
+
+// A data file of the bed, written once by rank 0 and shared by both runs.
+std::string shared_start_state(const BedScene &scene)
+{
+  char path[512] = {0};
+  if (rank() == 0) {
+    const std::string file = (std::filesystem::temp_directory_path() /
+                              ("annulus-mpi-" + std::to_string(getpid()) + ".data"))
+                                 .string();
+    LammpsSession lmp(LammpsSession::Ranks::ThisRankOnly);
+    lmp.run(bed_scene(scene));
+    lmp.run("write_data " + file);
+    std::snprintf(path, sizeof(path), "%s", file.c_str());
+  }
+  MPI_Bcast(path, sizeof(path), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return path;
+}
+
+// Both ranks split the box along x, so each owns half of the annulus.
+std::string two_rank_layout()
+{
+  return "processors 2 1 1\n";
+}
+
+constexpr int kBaseWork = 2, kBaseDissipated = 3, kInnerDissipated = 0, kOuterDissipated = 1;
+
+std::vector<double> tallies(LammpsSession &lmp)
+{
+  return {lmp.fix_vector("base", kBaseWork), lmp.fix_vector("base", kBaseDissipated),
+          lmp.fix_vector("walls", kInnerDissipated), lmp.fix_vector("walls", kOuterDissipated),
+          lmp.equal("count(all)")};
+}
+
+TEST(Mpi, FirstStepsMatchSerialToRoundOff)
+{
+  BedScene scene;
+  scene.initial_speed = 0.2;
+  const std::string data = shared_start_state(scene);
+
+  // LAMMPS 4 Feb 2025 keeps one plugin registry per process, so only one
+  // instance with the plugin may be open at a time.
+  std::vector<double> on_two;
+  {
+    LammpsSession parallel(LammpsSession::Ranks::World);
+    parallel.run(two_rank_layout() + bed_scene(scene, data) + "run 4000");
+    on_two = tallies(parallel);
+  }
+
+  std::vector<double> on_one(on_two.size(), 0.0);
+  if (rank() == 0) {
+    LammpsSession serial(LammpsSession::Ranks::ThisRankOnly);
+    serial.run(bed_scene(scene, data) + "run 4000");
+    on_one = tallies(serial);
+    std::filesystem::remove(data);
+  }
+  MPI_Bcast(on_one.data(), static_cast<int>(on_one.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+
+  ASSERT_GT(on_one[0], 0.0) << "the base did no work: nothing was tested";
+  ASSERT_GT(on_one[3], 0.0) << "no grain touched the outer wall: nothing was tested";
+  for (size_t k = 0; k < on_one.size(); k++)
+    EXPECT_NEAR(on_two[k], on_one[k], 1e-9 * std::fabs(on_one[k])) << "tally " << k;
+}
+
+struct BlockStatistics {
+  double mean = 0.0, standard_error = 0.0;
+};
+
+BlockStatistics block_statistics(const std::vector<double> &blocks)
+{
+  BlockStatistics s;
+  const double n = static_cast<double>(blocks.size());
+  for (double b : blocks) s.mean += b / n;
+  double variance = 0.0;
+  for (double b : blocks) variance += (b - s.mean) * (b - s.mean) / (n - 1.0);
+  s.standard_error = std::sqrt(variance / n);
+  return s;
+}
+
+// Base work and total wall dissipation per block of `steps` steps.
+void long_run(LammpsSession &lmp, int blocks, int steps, std::vector<double> &work,
+              std::vector<double> &wall_loss)
+{
+  lmp.run("run 50000");    // 0.1 s towards the steady state
+  double last_work = lmp.fix_vector("base", kBaseWork);
+  double last_loss =
+      lmp.fix_vector("walls", kInnerDissipated) + lmp.fix_vector("walls", kOuterDissipated);
+  for (int b = 0; b < blocks; b++) {
+    lmp.run("run " + std::to_string(steps));
+    const double w = lmp.fix_vector("base", kBaseWork);
+    const double l =
+        lmp.fix_vector("walls", kInnerDissipated) + lmp.fix_vector("walls", kOuterDissipated);
+    work.push_back(w - last_work);
+    wall_loss.push_back(l - last_loss);
+    last_work = w;
+    last_loss = l;
+  }
+}
+
+TEST(Mpi, LongRunAveragesAgreeWithinErrorBars)
+{
+  BedScene scene;
+  scene.initial_speed = 0.2;
+  const std::string data = shared_start_state(scene);
+  const int blocks = 16, steps = 10000;    // one drive period per block
+
+  std::vector<double> work_two, loss_two;
+  {
+    LammpsSession parallel(LammpsSession::Ranks::World);
+    parallel.run(two_rank_layout() + bed_scene(scene, data));
+    long_run(parallel, blocks, steps, work_two, loss_two);
+  }
+  std::vector<double> work_one(blocks), loss_one(blocks);
+  if (rank() == 0) {
+    LammpsSession serial(LammpsSession::Ranks::ThisRankOnly);
+    serial.run(bed_scene(scene, data));
+    work_one.clear();
+    loss_one.clear();
+    long_run(serial, blocks, steps, work_one, loss_one);
+    std::filesystem::remove(data);
+  }
+  MPI_Bcast(work_one.data(), blocks, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(loss_one.data(), blocks, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+
+  const char *names[] = {"base work per period", "wall dissipation per period"};
+  const std::vector<double> *one[] = {&work_one, &loss_one};
+  const std::vector<double> *two[] = {&work_two, &loss_two};
+  for (int q = 0; q < 2; q++) {
+    const BlockStatistics a = block_statistics(*one[q]), b = block_statistics(*two[q]);
+    const double combined =
+        std::sqrt(a.standard_error * a.standard_error + b.standard_error * b.standard_error);
+    ASSERT_GT(a.mean, 0.0);
+    // 4 combined standard errors: a false alarm less often than 1 in 1000
+    // even with 15 degrees of freedom.
+    EXPECT_LT(std::fabs(a.mean - b.mean), 4.0 * combined)
+        << names[q] << ": 1 rank " << a.mean << " +- " << a.standard_error << ", 2 ranks " << b.mean
+        << " +- " << b.standard_error;
+    if (rank() == 0)
+      std::printf("%s: 1 rank %.5g +- %.2g J, 2 ranks %.5g +- %.2g J\n", names[q], a.mean,
+                  a.standard_error, b.mean, b.standard_error);
+  }
+}
+
+}    // namespace
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only rank 0 reports; a failure on any rank fails the run.
+  if (rank() != 0) {
+    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int failed = RUN_ALL_TESTS();
+  int any_failed = 0;
+  MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return any_failed;
+}

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Everything a fresh Debian machine needs: the Debian packages, LAMMPS 4 Feb
+# 2025 from Debian's source package (cached in ~/.cache/user-annulus), and
+# this project's build (the plugin, the tests, the launcher build/lmp-annulus).
+#
+#   tools/setup.sh            # build in ./build
+#   ANNULUS_BUILD_DIR=dir tools/setup.sh
+#
+# Extra CMake options (e.g. -D LAMMPS_BINARY_DIR=... to use your own LAMMPS)
+# can be passed in ANNULUS_CMAKE_OPTIONS.
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/.." && pwd)
+build=${ANNULUS_BUILD_DIR:-$repo/build}
+packages=(g++ cmake make xz-utils dpkg-dev libopenmpi-dev openmpi-bin libfftw3-dev
+  libgtest-dev python3-numpy python3-matplotlib)
+
+log() { echo "setup: $*" >&2; }
+sudo_if_needed() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  log "installing Debian packages: ${missing[*]}"
+  sudo_if_needed apt-get update -qq
+  sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+# shellcheck disable=SC2086
+cmake -S "$repo" -B "$build" ${ANNULUS_CMAKE_OPTIONS:-} >"$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log" >&2; log "configure failed"; exit 1; }
+cmake --build "$build" -j "$(nproc)" >"$build.build.log" 2>&1 ||
+  { tail -n 60 "$build.build.log" >&2; log "build failed (full log: $build.build.log)"; exit 1; }
+log "built in $build"
