@@ -79,7 +79,11 @@ FixAnnulusBoundary::FixAnnulusBoundary(LAMMPS *lmp, int narg, char **arg) :
 
   time_depend = 1;
   restart_global = 1;
-  scalar_flag = 0;
+  // The scalar is the elastic energy stored in the surfaces' contacts:
+  // fix_modify energy yes adds it to the potential energy.
+  scalar_flag = 1;
+  extscalar = 1;
+  energy_global_flag = 1;
   vector_flag = 1;
   global_freq = 1;
   extvector = -1;    // the derived fix sets extlist
@@ -389,8 +393,8 @@ const std::vector<int> &FixAnnulusBoundary::contact_candidates()
 {
   // The bound on displacements holds only when LAMMPS checks them every step.
   const bool bounded = neighbor->dist_check && neighbor->every == 1 && neighbor->delay == 0;
-  const bool stale = !bounded || update->setupflag || neighbor->ago == 0 ||
-      candidates_step < 0 || candidates_nlocal != atom->nlocal;
+  const bool stale = !bounded || update->setupflag || neighbor->ago == 0 || candidates_step < 0 ||
+                     candidates_nlocal != atom->nlocal;
   if (!stale) return candidates;
 
   const double margin = bounded ? neighbor->skin : 0.0;
@@ -506,6 +510,15 @@ const FixAnnulusBoundary::Totals &FixAnnulusBoundary::totals(int surface_index)
     totals_valid = true;
   }
   return cached_totals[surface_index];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAnnulusBoundary::compute_scalar()
+{
+  double stored = 0.0;
+  for (int k = 0; k < static_cast<int>(surfaces.size()); k++) stored += totals(k).stored;
+  return stored;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -34,6 +34,7 @@ class FixAnnulusBoundary : public Fix {
   void setup(int) override;
   void post_force_respa(int, int, int) override;
   void reset_dt() override;
+  double compute_scalar() override;
 
   double memory_usage() override;
   void grow_arrays(int) override;

@@ -53,6 +53,26 @@ TEST(EnergyBalance, BaseWorkEqualsDissipationPlusEnergyChange)
       work, dissipated, after - before, imbalance / work);
 }
 
+// A grain resting on a static base compresses it by m g / k and stores
+// (m g)^2 / (2 k); fix_modify energy yes puts that into the potential energy.
+TEST(EnergyBalance, RestingGrainStoresExactContactEnergy)
+{
+  const double mass = 1.874e-4, k = 1.0e5, g = 9.81;
+  LammpsSession lmp;
+  lmp.run(granular_box(0.1, -0.05, 0.1, k, 0.91, 2.0e-6));
+  lmp.run("create_atoms 1 single 0.045 0 0.0025 units box\n"
+          "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+          "fix base all annulus/base granular hooke 1e5 0.5 drive sawtooth 0 50\n"
+          "fix_modify base energy yes\n"
+          "run 20000");    // 40 ms, about 300 damped oscillation periods
+  const double overlap = mass * g / k;
+  const double stored = 0.5 * k * overlap * overlap;
+  EXPECT_NEAR(lmp.fix_vector("base", 5), overlap / 0.005, 1e-6 * overlap / 0.005);
+  EXPECT_NEAR(lmp.fix_vector("base", kBaseStored), stored, 1e-6 * stored);
+  EXPECT_NEAR(lmp.equal("pe"), stored, 1e-6 * stored);
+  EXPECT_EQ(lmp.fix_vector("base", 4), 1.0);
+}
+
 TEST(EnergyBalance, ElasticEverywhereStaticBaseConservesEnergy)
 {
   // Restitution 1 on every contact and a static base: total energy is
