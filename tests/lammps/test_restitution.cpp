@@ -69,14 +69,16 @@ double contact_time(const Case &c, double closing_speed)
 }
 
 // Returns the measured restitution: the ratio of the separating to the
-// closing normal speed relative to the surface.
-double measure_restitution(const Case &c)
+// closing normal speed relative to the surface. The error depends on where
+// the contact starts on the timestep grid: `offset` (0 to 1) shifts the start
+// by that fraction of one step of travel.
+double measure_restitution(const Case &c, double offset)
 {
   const double base_speed = (c.target == Target::MovingBase) ? 0.1 : 0.0;
   const double closing_speed = kImpactSpeed + base_speed;
   const double t_c = contact_time(c, closing_speed);
   const double dt = t_c / 100.0;
-  const double gap = 0.1 * kRadius;
+  const double gap = 0.1 * kRadius + offset * closing_speed * dt;
 
   LammpsSession lmp;
   lmp.run(annulus_test::granular_box(0.1, -0.05, 0.1, kHookeStiffness, 0.91, dt, false));
@@ -142,9 +144,12 @@ TEST_P(Restitution, OneContactRebounds)
 {
   const Case c = GetParam();
   const double tolerance = (c.law == annulus::NormalLaw::Hooke) ? 0.005 : 0.01;
-  const double measured = measure_restitution(c);
-  EXPECT_NEAR(measured / c.restitution, 1.0, tolerance)
-      << target_name(c.target) << " measured " << measured << " configured " << c.restitution;
+  for (double offset : {0.0, 0.4, 0.6}) {
+    const double measured = measure_restitution(c, offset);
+    EXPECT_NEAR(measured / c.restitution, 1.0, tolerance)
+        << target_name(c.target) << " measured " << measured << " configured " << c.restitution
+        << " with the contact starting " << offset << " of a step later";
+  }
 }
 
 std::vector<Case> all_cases()
