@@ -12,6 +12,7 @@
 #include "gran_sub_mod_damping.h"
 #include "gran_sub_mod_normal.h"
 #include "granular_model.h"
+#include "group.h"
 #include "math_extra.h"
 #include "memory.h"
 #include "neighbor.h"
@@ -391,8 +392,10 @@ void FixAnnulusBoundary::begin_contacts()
 
 const std::vector<int> &FixAnnulusBoundary::contact_candidates()
 {
-  // The bound on displacements holds only when LAMMPS checks them every step.
-  const bool bounded = neighbor->dist_check && neighbor->every == 1 && neighbor->delay == 0;
+  // The bound on displacements holds only when LAMMPS checks them every
+  // step, and the list only while group membership cannot change.
+  const bool bounded = neighbor->dist_check && neighbor->every == 1 && neighbor->delay == 0 &&
+      !group->dynamic[igroup];
   const bool stale = !bounded || update->setupflag || neighbor->ago == 0 || candidates_step < 0 ||
                      candidates_nlocal != atom->nlocal;
   if (!stale) return candidates;
