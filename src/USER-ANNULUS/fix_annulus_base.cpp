@@ -111,7 +111,10 @@ void FixAnnulusBase::post_force(int /*vflag*/)
   for (int i : contact_candidates()) {
     const double gap = x[i][2] - base_height;
     if (gap >= radius[i]) {
-      if (has_history()) clear_history(base, i);
+      if (touched_last_step(base, i)) {
+        const double wall_to_centre[3] = {0.0, 0.0, gap};
+        end_contact(base, i, wall_to_centre, base_velocity);
+      }
       continue;
     }
     if (gap < 0.0)

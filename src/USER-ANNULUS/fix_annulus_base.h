@@ -25,6 +25,8 @@ class FixAnnulusBase : public FixAnnulusBoundary {
   void post_force(int) override;
   double compute_vector(int) override;
 
+  const annulus::BaseDrive &get_drive() const { return drive; }
+
  protected:
   bool may_touch(int i, double margin) const override;
   std::vector<double> restart_extra_values() const override;

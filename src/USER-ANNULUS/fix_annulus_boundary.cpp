@@ -69,7 +69,7 @@ std::string join(const std::vector<std::string> &words)
 FixAnnulusBoundary::FixAnnulusBoundary(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), first_fix_keyword(0), default_stiffness(0.0), default_restitution(1.0),
     impact_speed(0.0), dt(0.0), nlevels_respa(0), normal_law(annulus::NormalLaw::Hooke),
-    force_exponent(1.0), size_history(0), totals_step(-1), totals_valid(false),
+    force_exponent(1.0), size_history(1), memory_slot(0), totals_step(-1), totals_valid(false),
     history_callbacks(false)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -240,7 +240,8 @@ FixAnnulusBoundary::Surface &FixAnnulusBoundary::add_surface(const std::string &
     model->sub_models[m]->history_index = next_index;
     next_index += model->sub_models[m]->size_history;
   }
-  size_history = model->size_history;
+  memory_slot = model->size_history;
+  size_history = model->size_history + 1;
 
   Surface s;
   s.name = name;
@@ -248,16 +249,14 @@ FixAnnulusBoundary::Surface &FixAnnulusBoundary::add_surface(const std::string &
   s.stiffness = stiffness;
   s.curvature_radius = curvature_radius;
   s.model = model;
-  if (size_history > 0) {
-    restart_peratom = 1;
-    if (!history_callbacks) {
-      atom->add_callback(Atom::GROW);
-      atom->add_callback(Atom::RESTART);
-      history_callbacks = true;
-    }
-    memory->create(s.history, atom->nmax, size_history, "annulus:history");
-    for (int i = 0; i < atom->nmax; i++) std::fill(s.history[i], s.history[i] + size_history, 0.0);
+  restart_peratom = 1;
+  if (!history_callbacks) {
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+    history_callbacks = true;
   }
+  memory->create(s.history, atom->nmax, size_history, "annulus:history");
+  for (int i = 0; i < atom->nmax; i++) std::fill(s.history[i], s.history[i] + size_history, 0.0);
   surfaces.push_back(s);
   cached_totals.resize(surfaces.size());
   return surfaces.back();
@@ -395,7 +394,7 @@ const std::vector<int> &FixAnnulusBoundary::contact_candidates()
   // The bound on displacements holds only when LAMMPS checks them every
   // step, and the list only while group membership cannot change.
   const bool bounded = neighbor->dist_check && neighbor->every == 1 && neighbor->delay == 0 &&
-      !group->dynamic[igroup];
+                       !group->dynamic[igroup];
   const bool stale = !bounded || update->setupflag || neighbor->ago == 0 || candidates_step < 0 ||
                      candidates_nlocal != atom->nlocal;
   if (!stale) return candidates;
@@ -405,10 +404,14 @@ const std::vector<int> &FixAnnulusBoundary::contact_candidates()
   candidates.clear();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (may_touch(i, margin)) {
+    // Atoms that touched a surface on the last step stay: their contact's
+    // end is settled this step.
+    bool touched = false;
+    for (const auto &s : surfaces) touched = touched || touched_last_step(s, i);
+    if (touched || may_touch(i, margin)) {
       candidates.push_back(i);
-    } else if (has_history()) {
-      for (auto &s : surfaces) clear_history(s, i);
+    } else {
+      for (auto &s : surfaces) forget_contact(s, i);
     }
   }
   candidates_step = update->ntimestep;
@@ -418,9 +421,42 @@ const std::vector<int> &FixAnnulusBoundary::contact_candidates()
 
 /* ---------------------------------------------------------------------- */
 
-void FixAnnulusBoundary::clear_history(Surface &surface, int i)
+void FixAnnulusBoundary::forget_contact(Surface &surface, int i)
 {
-  if (has_history()) std::fill(surface.history[i], surface.history[i] + size_history, 0.0);
+  std::fill(surface.history[i], surface.history[i] + size_history, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::end_contact(Surface &surface, int i, const double wall_to_centre[3],
+                                     const double wall_velocity[3])
+{
+  const double damping = surface.history[i][memory_slot];
+  forget_contact(surface, i);
+  if (damping == 0.0 || update->setupflag) return;
+
+  // The contact ended between the last step and this one. x moved by v dt
+  // (v the half-step velocity LAMMPS holds now), so it ended gap / v_n ago:
+  // dt/2 - gap / v_n of this step's interval [t - dt/2, t + dt/2] was still
+  // in contact, and when that is negative the last step's interval was not
+  // all in contact either, and its damping impulse is taken back in part.
+  const double distance = MathExtra::len3(wall_to_centre);
+  double normal[3];
+  MathExtra::scale3(1.0 / distance, wall_to_centre, normal);
+  const double gap = distance - atom->radius[i];
+  double relative[3];
+  MathExtra::sub3(atom->v[i], wall_velocity, relative);
+  const double separating = MathExtra::dot3(relative, normal);
+  if (separating <= 0.0) return;
+  const double weight = std::max(-0.5, 0.5 - gap / (separating * dt));
+  const double c = damping * weight;
+  const double half_kick = 0.5 * dt / atom->rmass[i];
+  const double end_speed =
+      (separating + half_kick * MathExtra::dot3(atom->f[i], normal)) / (1.0 + half_kick * c);
+  const double force = -c * end_speed;
+  for (int k = 0; k < 3; k++) atom->f[i][k] += force * normal[k];
+  surface.work += dt * force * MathExtra::dot3(normal, wall_velocity);
+  surface.dissipated -= dt * force * end_speed;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -439,7 +475,7 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
   m->radi = radius;
   m->radj = surface.curvature_radius;
   if (!m->check_contact()) {
-    clear_history(surface, i);
+    end_contact(surface, i, wall_to_centre, wall_velocity);
     return;
   }
   m->meff = atom->rmass[i];
@@ -447,29 +483,43 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
   m->vj = vwall;
   m->omegai = atom->omega[i];
   m->omegaj = zero;
-  if (size_history > 0) m->history = surface.history[i];
+  double *memory = surface.history[i];
+  m->history = memory;    // the model's slots come first
   m->calculate_forces();
 
-  // LAMMPS evaluates the damping with the half-step velocity, a first-order
-  // error in the restitution (1.8% for Hertz at e = 0.2 and dt = t_c/100).
-  // Velocity Verlet proper needs the damping at the end of the step:
-  //   v_n(t+dt) = v_n(t+dt/2) + dt/(2m) [F_el + F_other - c v_n(t+dt)],
-  // linear in v_n(t+dt), so it is solved exactly here.
+  // Two first-order errors of the damping as LAMMPS applies it, fixed here:
+  // - it uses the half-step velocity; velocity Verlet proper needs the one
+  //   at the end of the step, v_n(t+dt) = v_n(t+dt/2) + dt/(2m) [F_el +
+  //   F_other - c v_n(t+dt)], linear in v_n(t+dt) and solved exactly;
+  // - a step's damping impulse is c v dt, as if the contact covered the
+  //   step's whole interval [t - dt/2, t + dt/2]. On the first step of a
+  //   contact it began delta/|v_n| ago (x moved by v dt), which is credited
+  //   instead of dt/2 for the first half; the contact's end is credited by
+  //   end_contact() on the step after the last one.
+  // Together they take the worst restitution error at e = 0.2, dt = t_c/100
+  // from 2.4% to 0.1% (Hooke) and from 1.6% to 0.4% (Hertz); see
+  // bench/restitution.
   double force[3] = {m->forces[0], m->forces[1], m->forces[2]};
   const double damping = m->damping_model->get_damp_prefactor();    // F_damp = -c v_n
   double normal_speed = m->vnnr;
   double normal_force = m->Fntot;
   if (damping != 0.0) {
+    double before = 0.5;
+    if (memory[memory_slot] == 0.0 && m->vnnr < 0.0)
+      before = std::min(1.0, m->delta / (-m->vnnr * dt));
+    const double c = damping * (before + 0.5);
     const double half_kick = 0.5 * dt / m->meff;
     const double other_force = MathExtra::dot3(atom->f[i], m->nx);
-    normal_speed = (m->vnnr + half_kick * (m->Fnormal + other_force)) / (1.0 + half_kick * damping);
-    normal_force = m->Fnormal - damping * normal_speed;
+    normal_speed = (m->vnnr + half_kick * (m->Fnormal + other_force)) / (1.0 + half_kick * c);
+    normal_force = m->Fnormal - c * normal_speed;
     if (m->limit_damping && normal_force < 0.0) normal_force = 0.0;
     const double change = normal_force - m->Fntot;
     for (int k = 0; k < 3; k++) force[k] += change * m->nx[k];
   }
   MathExtra::add3(atom->f[i], force, atom->f[i]);
   MathExtra::add3(atom->torque[i], m->torquesi, atom->torque[i]);
+  // Remember the contact for the next step (a setup keeps the last step's).
+  if (!update->setupflag) memory[memory_slot] = (damping != 0.0) ? damping : 1.0e-300;
 
   surface.contacts += 1.0;
   surface.max_overlap = std::max(surface.max_overlap, m->delta / (2.0 * radius));
@@ -559,7 +609,6 @@ double FixAnnulusBoundary::memory_usage()
 
 void FixAnnulusBoundary::grow_arrays(int nmax)
 {
-  if (size_history == 0) return;
   for (auto &s : surfaces) memory->grow(s.history, nmax, size_history, "annulus:history");
 }
 
@@ -571,7 +620,7 @@ void FixAnnulusBoundary::copy_arrays(int i, int j, int /*delflag*/)
 
 void FixAnnulusBoundary::set_arrays(int i)
 {
-  for (auto &s : surfaces) clear_history(s, i);
+  for (auto &s : surfaces) forget_contact(s, i);
 }
 
 int FixAnnulusBoundary::pack_exchange(int i, double *buf)
@@ -592,7 +641,6 @@ int FixAnnulusBoundary::unpack_exchange(int nlocal, double *buf)
 
 int FixAnnulusBoundary::pack_restart(int i, double *buf)
 {
-  if (size_history == 0) return 0;
   int n = 1;
   for (auto &s : surfaces)
     for (int m = 0; m < size_history; m++) buf[n++] = s.history[i][m];
@@ -602,7 +650,6 @@ int FixAnnulusBoundary::pack_restart(int i, double *buf)
 
 void FixAnnulusBoundary::unpack_restart(int nlocal, int nth)
 {
-  if (size_history == 0) return;
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
@@ -613,7 +660,7 @@ void FixAnnulusBoundary::unpack_restart(int nlocal, int nth)
 
 int FixAnnulusBoundary::size_restart(int /*nlocal*/)
 {
-  return size_history ? 1 + size_history * static_cast<int>(surfaces.size()) : 0;
+  return 1 + size_history * static_cast<int>(surfaces.size());
 }
 
 int FixAnnulusBoundary::maxsize_restart()

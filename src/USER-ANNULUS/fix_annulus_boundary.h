@@ -93,8 +93,19 @@ class FixAnnulusBoundary : public Fix {
   // wall_velocity the surface's velocity there.
   void apply_contact(Surface &surface, int i, const double wall_to_centre[3],
                      const double wall_velocity[3]);
-  // Atom i no longer touches the surface: forget its contact history.
-  void clear_history(Surface &surface, int i);
+  // Atom i does not touch the surface now (wall_to_centre longer than its
+  // radius). If it touched it on the last step, the contact ended during
+  // this step: the damping of the part of the step still in contact is
+  // applied, and the contact history is forgotten.
+  void end_contact(Surface &surface, int i, const double wall_to_centre[3],
+                   const double wall_velocity[3]);
+  // True when atom i touched the surface on the last step.
+  bool touched_last_step(const Surface &surface, int i) const
+  {
+    return surface.history[i][memory_slot] != 0.0;
+  }
+  // Forget everything about atom i's contact with the surface.
+  void forget_contact(Surface &surface, int i);
 
   // Sums of the tallies over all ranks (cumulative and per step), cached
   // until the next post_force().
@@ -111,8 +122,6 @@ class FixAnnulusBoundary : public Fix {
   virtual std::vector<double> restart_extra_values() const { return {}; }
   virtual void read_restart_extra(const double * /*values*/) {}
 
-  bool has_history() const { return size_history > 0; }
-
   // Smallest contact duration on a surface, for the stability check.
   double contact_time(const Surface &surface, double min_mass, double min_radius) const;
 
@@ -127,7 +136,12 @@ class FixAnnulusBoundary : public Fix {
   std::vector<std::string> model_words;    // "hooke k e damping ... tangential ..."
   annulus::NormalLaw normal_law;
   double force_exponent;    // F_n ~ delta^p: stored energy = F_n delta / (p + 1)
-  int size_history;
+  // Per atom and surface the fixes keep the contact model's history and, in
+  // the last slot, the damping prefactor of the last step's contact (0 when
+  // there was none), which times the damping of a contact's first and last
+  // step.
+  int size_history;    // model history + 1
+  int memory_slot;     // index of that last slot
   std::vector<Totals> cached_totals;
   bigint totals_step;
   bool totals_valid;

@@ -172,7 +172,10 @@ void FixAnnulusWall::contact_with_wall(Wall wall, int surface_index, int i)
   const double distance = radius - c.overlap;
   const double wall_to_centre[3] = {c.normal[0] * distance, c.normal[1] * distance, 0.0};
   const double at_rest[3] = {0.0, 0.0, 0.0};
-  apply_contact(surfaces[surface_index], i, wall_to_centre, at_rest);
+  if (c.overlap > 0.0)
+    apply_contact(surfaces[surface_index], i, wall_to_centre, at_rest);
+  else
+    end_contact(surfaces[surface_index], i, wall_to_centre, at_rest);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -182,36 +185,39 @@ void FixAnnulusWall::post_force(int /*vflag*/)
   begin_contacts();
   double **x = atom->x;
   const double *radius = atom->radius;
-  const bool history = has_history();
+  const double at_rest[3] = {0.0, 0.0, 0.0};
 
   for (int i : contact_candidates()) {
     const double rsq = geometry.radial_distance_squared(x[i][0], x[i][1]);
-    if (inner_index >= 0) {
-      if (geometry.touches(Wall::Inner, rsq, radius[i]))
-        contact_with_wall(Wall::Inner, inner_index, i);
-      else if (history)
-        clear_history(surfaces[inner_index], i);
-    }
-    if (geometry.touches(Wall::Outer, rsq, radius[i]))
+    if (inner_index >= 0 && (geometry.touches(Wall::Inner, rsq, radius[i]) ||
+                             touched_last_step(surfaces[inner_index], i)))
+      contact_with_wall(Wall::Inner, inner_index, i);
+    if (geometry.touches(Wall::Outer, rsq, radius[i]) ||
+        touched_last_step(surfaces[outer_index], i))
       contact_with_wall(Wall::Outer, outer_index, i);
-    else if (history)
-      clear_history(surfaces[outer_index], i);
     if (lid_index >= 0) {
       const double gap = lid_height - x[i][2];
+      const double wall_to_centre[3] = {0.0, 0.0, -gap};
       if (gap < radius[i]) {
         if (gap < 0.0)
           error->one(FLERR,
                      "Fix annulus/wall: atom {} at ({}, {}, {}) is above the lid at z = {} "
                      "(step {})",
                      atom->tag[i], x[i][0], x[i][1], x[i][2], lid_height, update->ntimestep);
-        const double wall_to_centre[3] = {0.0, 0.0, -gap};
-        const double at_rest[3] = {0.0, 0.0, 0.0};
         apply_contact(surfaces[lid_index], i, wall_to_centre, at_rest);
-      } else if (history) {
-        clear_history(surfaces[lid_index], i);
+      } else if (touched_last_step(surfaces[lid_index], i)) {
+        end_contact(surfaces[lid_index], i, wall_to_centre, at_rest);
       }
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAnnulusWall::get_restitution(Wall wall) const
+{
+  const int k = (wall == Wall::Inner) ? inner_index : outer_index;
+  return k >= 0 ? surfaces[k].restitution : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -27,6 +27,8 @@ class FixAnnulusWall : public FixAnnulusBoundary {
   double compute_vector(int) override;
 
   const annulus::AnnulusGeometry &get_geometry() const { return geometry; }
+  // Restitution of a wall; 0 for an absent inner wall.
+  double get_restitution(annulus::Wall wall) const;
 
  protected:
   bool may_touch(int i, double margin) const override;

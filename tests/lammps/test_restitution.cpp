@@ -72,12 +72,12 @@ double contact_time(const Case &c, double closing_speed)
 // closing normal speed relative to the surface. The error depends on where
 // the contact starts on the timestep grid: `offset` (0 to 1) shifts the start
 // by that fraction of one step of travel.
-double measure_restitution(const Case &c, double offset)
+double measure_restitution(const Case &c, double steps_per_contact, double offset)
 {
   const double base_speed = (c.target == Target::MovingBase) ? 0.1 : 0.0;
   const double closing_speed = kImpactSpeed + base_speed;
   const double t_c = contact_time(c, closing_speed);
-  const double dt = t_c / 100.0;
+  const double dt = t_c / steps_per_contact;
   const double gap = 0.1 * kRadius + offset * closing_speed * dt;
 
   LammpsSession lmp;
@@ -144,12 +144,19 @@ TEST_P(Restitution, OneContactRebounds)
 {
   const Case c = GetParam();
   const double tolerance = (c.law == annulus::NormalLaw::Hooke) ? 0.005 : 0.01;
-  for (double offset : {0.0, 0.4, 0.6}) {
-    const double measured = measure_restitution(c, offset);
-    EXPECT_NEAR(measured / c.restitution, 1.0, tolerance)
-        << target_name(c.target) << " measured " << measured << " configured " << c.restitution
-        << " with the contact starting " << offset << " of a step later";
-  }
+  // The error depends on where the contact's start and end fall between
+  // steps: at exactly t_c/100 both fall at the same fraction of a step, so
+  // the worst case is sought over many starting offsets, and at 1% off as
+  // well, where the end falls elsewhere.
+  constexpr int kOffsets = 12;
+  for (double steps : {100.0, 99.0, 101.0})
+    for (int k = 0; k < kOffsets; k++) {
+      const double offset = static_cast<double>(k) / kOffsets;
+      const double measured = measure_restitution(c, steps, offset);
+      EXPECT_NEAR(measured / c.restitution, 1.0, tolerance)
+          << target_name(c.target) << " measured " << measured << " configured " << c.restitution
+          << " at t_c/" << steps << ", contact starting " << offset << " of a step later";
+    }
 }
 
 std::vector<Case> all_cases()
