@@ -3,9 +3,13 @@ include(GoogleTest)
 
 # LAMMPS-free unit tests of the core.
 add_executable(test_core
+  core/test_binning.cpp
+  core/test_contact_maps.cpp
   core/test_drive.cpp
+  core/test_fields.cpp
   core/test_geometry.cpp
-  core/test_contact_maps.cpp)
+  core/test_modes.cpp
+  core/test_rolls.cpp)
 target_link_libraries(test_core PRIVATE annulus_core GTest::gtest_main)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
@@ -18,6 +22,7 @@ target_compile_definitions(lammps_session PRIVATE
 add_dependencies(lammps_session annulusplugin)
 
 set(style_tests
+  test_binning_styles
   test_restitution
   test_energy_balance
   test_restart

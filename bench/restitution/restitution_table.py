@@ -9,7 +9,7 @@ impact speed. The contact time t_c is that of the configured restitution
 (Hooke closed form; Hertz from the scale-free impact equation). The error
 depends on where the contact falls on the timestep grid, so each entry is the
 largest |measured/configured - 1| over OFFSETS starting heights spread over
-one step of travel.
+one step of travel, at steps per contact that are not whole numbers.
 
     bench/restitution/restitution_table.py [build-dir]
 """
@@ -22,8 +22,10 @@ import tempfile
 RADIUS, MASS, SPEED = 0.0025, 1.874e-4, 0.3
 HOOKE_K, HERTZ_K = 1.0e5, 2.0e8
 RESTITUTIONS = (0.2, 0.62, 0.79, 0.91, 1.0, 1.2)
-DIVISIONS = (10, 20, 50, 100)
-OFFSETS = 5
+# Steps per contact: not whole numbers, so that a contact's start and end
+# fall at different fractions of a step (whole numbers hide the error).
+DIVISIONS = (20.3, 50.7, 100.37)
+OFFSETS = 12
 SURFACES = {
     "annulus/base": "fix surface all annulus/base granular {model} drive sawtooth 0 1",
     "wall/gran (stock)": "fix surface all wall/gran granular {model} damping coeff_restitution "
@@ -103,7 +105,7 @@ def main():
         "ANNULUS_BUILD_DIR", os.path.join(here, "..", "..", "build"))
     lmp = os.path.join(build, "lmp-annulus")
     print(f"largest relative restitution error of one base contact over {OFFSETS} offsets")
-    header = "".join(f"{'t_c/' + str(d):>10}" for d in DIVISIONS)
+    header = "".join(f"{'t_c/' + format(d, 'g'):>10}" for d in DIVISIONS)
     print(f"{'law, e':<12}{'annulus/base':>{10 * len(DIVISIONS)}}  |{'wall/gran (stock)':>{10 * len(DIVISIONS)}}")
     print(f"{'':<12}{header}  |{header}")
     for law in ("hooke", "hertz"):

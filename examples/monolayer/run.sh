@@ -7,4 +7,5 @@ build=${ANNULUS_BUILD_DIR:-$here/../../build}
 mkdir -p "$here/run"
 cd "$here/run"
 "$build/lmp-annulus" -in "$here/in.monolayer" -log log.lammps
-echo "monolayer: log in $here/run/log.lammps"
+"$here/../../tools/annulus-plot" fields.txt --out figures
+echo "monolayer: log in $here/run/log.lammps, fields in $here/run/fields.txt*, figures in $here/run/figures/"

@@ -1,12 +1,23 @@
 # LAMMPS-free physics shared by the styles, the reference engine and the tests.
+find_library(FFTW3_LIBRARY NAMES fftw3 REQUIRED)
+find_path(FFTW3_INCLUDE_DIR NAMES fftw3.h REQUIRED)
 add_library(annulus_core STATIC
+  annulus_binning.cpp
   annulus_drive.cpp
+  annulus_field_file.cpp
+  annulus_fields.cpp
+  annulus_modes.cpp
+  annulus_rolls.cpp
   contact_maps.cpp)
 target_include_directories(annulus_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(annulus_core PRIVATE "${FFTW3_INCLUDE_DIR}")
+target_link_libraries(annulus_core PUBLIC "${FFTW3_LIBRARY}")
 
 # The plugin: one shared object registering every style of the package.
 add_library(annulusplugin MODULE
   annulus_plugin.cpp
+  compute_annulus_bin.cpp
+  fix_annulus_ave.cpp
   fix_annulus_boundary.cpp
   fix_annulus_base.cpp
   fix_annulus_wall.cpp)

@@ -592,6 +592,162 @@ INSTANTIATE_TEST_SUITE_P(Fixes, BadInput, ::testing::ValuesIn(bad_cases()),
                            return std::string(info.param.name);
                          });
 
+// Bad lines of compute annulus/bin and fix annulus/ave (the binning styles).
+const std::string kBins = "compute bins all annulus/bin wall w z 0 0.05 bin 1 1 sigma\n";
+
+std::vector<BadCase> binning_bad_cases()
+{
+  const std::string setup = box() + kWall + kGoodGrain;
+  const std::string with_bins = setup + kBins;
+  auto bin_line = [](const std::string &args) {
+    return "compute c all annulus/bin " + args + "\n";
+  };
+  auto ave_line = [](const std::string &args) { return "fix a all annulus/ave " + args + "\n"; };
+  const std::string recover_bin = kBins;
+  const std::string recover_ave = "fix good all annulus/ave 10 bins file /dev/null\n";
+  std::vector<BadCase> cases = {
+      {"bin_no_radii",
+       setup,
+       bin_line("z 0 0.05 bin 1 1 sigma"),
+       {"annulus/bin", "radii"},
+       recover_bin},
+      {"bin_wall_not_a_wall_fix",
+       setup + "fix nothing all nve/sphere\n",
+       bin_line("wall nothing z 0 0.05 bin 1 1 sigma"),
+       {"annulus/bin", "nothing"},
+       recover_bin},
+      {"bin_wall_missing_id", setup, bin_line("wall"), {"annulus/bin", "wall"}, recover_bin},
+      {"bin_radii_inverted",
+       setup,
+       bin_line("radii 0.1 0.05 z 0 0.05 bin 1 1 sigma"),
+       {"annulus/bin", "0.1"},
+       recover_bin},
+      {"bin_radii_not_number",
+       setup,
+       bin_line("radii abc 0.1 z 0 0.05 bin 1 1 sigma"),
+       {"annulus/bin", "abc"},
+       recover_bin},
+      {"bin_no_z", setup, bin_line("wall w bin 1 1 sigma"), {"annulus/bin", "z"}, recover_bin},
+      {"bin_z_inverted",
+       setup,
+       bin_line("wall w z 0.05 0 bin 1 1 sigma"),
+       {"annulus/bin", "z_hi"},
+       recover_bin},
+      {"bin_z_base_without_base",
+       setup,
+       bin_line("wall w z base 0.05 bin 1 1 sigma"),
+       {"annulus/bin", "annulus/base"},
+       recover_bin},
+      {"bin_no_bin", setup, bin_line("wall w z 0 0.05"), {"annulus/bin", "bin"}, recover_bin},
+      {"bin_width_zero",
+       setup,
+       bin_line("wall w z 0 0.05 bin 0 1 sigma"),
+       {"annulus/bin", "0"},
+       recover_bin},
+      {"bin_width_units_unknown",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1 1 parsec"),
+       {"annulus/bin", "parsec"},
+       recover_bin},
+      {"bin_width_infinite",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1e999 1 sigma"),
+       {"annulus/bin", "1e999"},
+       recover_bin},
+      {"bin_sectors_zero",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1 1 sigma sectors 0"),
+       {"annulus/bin", "sectors", "0"},
+       recover_bin},
+      {"bin_sectors_fraction",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1 1 sigma sectors 2.5"),
+       {"annulus/bin", "2.5"},
+       recover_bin},
+      {"bin_weighting_unknown",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1 1 sigma weighting mass"),
+       {"annulus/bin", "mass"},
+       recover_bin},
+      {"bin_diameter_negative",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1 1 sigma diameter -1"),
+       {"annulus/bin", "-1"},
+       recover_bin},
+      {"bin_unknown_keyword",
+       setup,
+       bin_line("wall w z 0 0.05 bin 1 1 sigma colour red"),
+       {"annulus/bin", "colour"},
+       recover_bin},
+      {"bin_atom_style_atomic",
+       atomic_box(),
+       bin_line("radii 0.05 0.1 z 0 0.05 bin 1 1 box"),
+       {"annulus/bin", "radius"},
+       "fix n all nve\nrun 0\n"},
+      {"ave_not_a_bin_compute",
+       with_bins + "compute k all ke\n",
+       ave_line("10 k file out"),
+       {"annulus/ave", "k"},
+       recover_ave},
+      {"ave_nevery_zero",
+       with_bins,
+       ave_line("0 bins file out"),
+       {"annulus/ave", "Nevery", "0"},
+       recover_ave},
+      {"ave_missing_file",
+       with_bins,
+       ave_line("10 bins output out"),
+       {"annulus/ave", "file"},
+       recover_ave},
+      {"ave_block_zero",
+       with_bins,
+       ave_line("10 bins file out block 0"),
+       {"annulus/ave", "block"},
+       recover_ave},
+      {"ave_band_inverted",
+       with_bins,
+       ave_line("10 bins file out band 0.02 0.01"),
+       {"annulus/ave", "band"},
+       recover_ave},
+      {"ave_significance_negative",
+       with_bins,
+       ave_line("10 bins file out significance -3"),
+       {"annulus/ave", "-3"},
+       recover_ave},
+      {"ave_gravity_zero",
+       with_bins,
+       ave_line("10 bins file out reduced yes gravity 0"),
+       {"annulus/ave", "gravity"},
+       recover_ave},
+      {"ave_unknown_keyword",
+       with_bins,
+       ave_line("10 bins file out smooth yes"),
+       {"annulus/ave", "smooth"},
+       recover_ave},
+      {"ave_unwritable_file",
+       with_bins,
+       "fix a all annulus/ave 1 bins file /nonexistent-dir/fields.txt\nrun 2\n",
+       {"annulus/ave", "/nonexistent-dir/fields.txt"},
+       ""},
+  };
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Binning, BadInput, ::testing::ValuesIn(binning_bad_cases()),
+                         [](const ::testing::TestParamInfo<BadCase> &info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(BadInputTable, BinningHasAtLeast15DistinctCases)
+{
+  const auto cases = binning_bad_cases();
+  EXPECT_GE(cases.size(), 15u);
+  std::vector<std::string> names;
+  for (const auto &c : cases) names.push_back(c.name);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end());
+}
+
 // ---------------------------------------------------------------------------
 // The table has enough cases.
 

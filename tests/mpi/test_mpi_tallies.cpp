@@ -8,7 +8,10 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
@@ -164,6 +167,75 @@ TEST(Mpi, LongRunAveragesAgreeWithinErrorBars)
       std::printf("%s: 1 rank %.5g +- %.2g J, 2 ranks %.5g +- %.2g J\n", names[q], a.mean,
                   a.standard_error, b.mean, b.standard_error);
   }
+}
+
+// The numbers of two text files agree token by token: text tokens exactly,
+// numbers to `relative` (the files print %.8g and %.4g, so the last printed
+// digit may flip from round-off differences of the two trajectories).
+std::string compare_files(const std::string &a, const std::string &b, double relative)
+{
+  std::ifstream fa(a), fb(b);
+  if (!fa || !fb) return "cannot read " + a + " or " + b;
+  std::string ta, tb;
+  long tokens = 0;
+  while (true) {
+    const bool more_a = static_cast<bool>(fa >> ta), more_b = static_cast<bool>(fb >> tb);
+    if (!more_a || !more_b) return more_a == more_b ? "" : "different lengths";
+    ++tokens;
+    char *end_a = nullptr, *end_b = nullptr;
+    const double va = std::strtod(ta.c_str(), &end_a), vb = std::strtod(tb.c_str(), &end_b);
+    const bool numbers = *end_a == '\0' && *end_b == '\0' && !ta.empty() && !tb.empty();
+    if (!numbers) {
+      if (ta != tb) return "token " + std::to_string(tokens) + ": '" + ta + "' vs '" + tb + "'";
+    } else if (!(std::isnan(va) && std::isnan(vb)) &&
+               std::fabs(va - vb) > relative * std::max(std::fabs(va), std::fabs(vb)) + 1e-300) {
+      return "token " + std::to_string(tokens) + ": " + ta + " vs " + tb;
+    }
+  }
+}
+
+TEST(Mpi, FieldFilesMatchSerial)
+{
+  BedScene scene;
+  scene.initial_speed = 0.3;
+  const std::string data = shared_start_state(scene);
+  const std::string stem = data + ".fields";
+  const std::string averaging =
+      "compute bins all annulus/bin wall walls z 0 0.04 bin 2 2 sigma sectors 8\n"
+      "fix fields all annulus/ave 20 bins file %s block 10 reduced yes\n"
+      "run 4000\n";
+  char lines[1024];
+  std::vector<double> on_two(8), on_one(8);
+  {
+    LammpsSession parallel(LammpsSession::Ranks::World);
+    std::snprintf(lines, sizeof(lines), averaging.c_str(), (stem + ".2").c_str());
+    parallel.run(two_rank_layout() + bed_scene(scene, data) + lines);
+    for (int k = 0; k < 8; k++) on_two[k] = parallel.fix_vector("fields", k);
+  }
+  std::string mismatch;
+  if (rank() == 0) {
+    {
+      LammpsSession serial(LammpsSession::Ranks::ThisRankOnly);
+      std::snprintf(lines, sizeof(lines), averaging.c_str(), (stem + ".1").c_str());
+      serial.run(bed_scene(scene, data) + lines);
+      for (int k = 0; k < 8; k++) on_one[k] = serial.fix_vector("fields", k);
+    }
+    for (const char *suffix : {"", ".z", ".r", ".modes"}) {
+      const std::string one = stem + ".1" + suffix, two = stem + ".2" + suffix;
+      const std::string diff = compare_files(one, two, 1e-3);
+      if (!diff.empty() && mismatch.empty()) mismatch = one + " vs " + two + ": " + diff;
+      std::filesystem::remove(one);
+      std::filesystem::remove(two);
+    }
+    std::filesystem::remove(data);
+  }
+  MPI_Bcast(on_one.data(), 8, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  int mismatched = mismatch.empty() ? 0 : 1;
+  MPI_Bcast(&mismatched, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  EXPECT_EQ(mismatched, 0) << mismatch;
+  EXPECT_EQ(on_one[4], 200.0);    // samples: 4000 steps / 20
+  for (int k = 0; k < 8; k++)
+    EXPECT_NEAR(on_two[k], on_one[k], 1e-9 * std::fabs(on_one[k]) + 1e-300) << "output " << k;
 }
 
 }    // namespace

@@ -1,0 +1,264 @@
+#include "annulus_binning.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace annulus {
+
+namespace {
+  constexpr double kPi = 3.14159265358979323846264338327950288;
+
+  // Gauss-Legendre rule of kGaussPoints nodes on [0, 1], computed once by
+  // Newton iteration on the Legendre polynomial.
+  constexpr int kGaussPoints = 16;
+  struct GaussRule {
+    std::array<double, kGaussPoints> node, weight;
+    GaussRule()
+    {
+      const int n = kGaussPoints;
+      for (int i = 0; i < n; ++i) {
+        double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
+        double dp = 1.0;
+        for (int iter = 0; iter < 100; ++iter) {
+          double p0 = 1.0, p1 = x;
+          for (int k = 2; k <= n; ++k) {
+            const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+            p0 = p1;
+            p1 = p2;
+          }
+          dp = n * (x * p1 - p0) / (x * x - 1.0);
+          const double step = p1 / dp;
+          x -= step;
+          if (std::fabs(step) < 1e-17) break;
+        }
+        node[i] = 0.5 * (1.0 - x);
+        weight[i] = 1.0 / ((1.0 - x * x) * dp * dp);    // (2 / ((1-x^2) P'^2)) / 2
+      }
+    }
+  };
+
+  const GaussRule &gauss_rule()
+  {
+    static const GaussRule rule;
+    return rule;
+  }
+
+  // g(theta) = theta - sin(theta) cos(theta): the area of a circular segment
+  // of half-angle theta over r^2, by its series (x - sin x)/2 for x = 2 theta
+  // < 0.5 where the difference cancels.
+  double segment_shape(double theta)
+  {
+    const double x = 2.0 * theta;
+    if (x < 0.5) {
+      // (x - sin x) / 2 = (1/2) sum_{n>=1} (-1)^{n+1} x^{2n+1} / (2n+1)!, to n = 7
+      static const double inverse_factorial[] = {
+          1.0 / 6.0,        1.0 / 120.0,        1.0 / 5040.0,         1.0 / 362880.0,
+          1.0 / 39916800.0, 1.0 / 6227020800.0, 1.0 / 1307674368000.0};
+      const double x2 = x * x;
+      double sum = 0.0;
+      for (int n = 6; n >= 0; --n) sum = inverse_factorial[n] - x2 * sum;
+      return 0.5 * x * x2 * sum;
+    }
+    return 0.5 * (x - std::sin(x));
+  }
+
+  // Polar angle of the point at height s on a sphere of radius a, measured
+  // from the upward pole: s = a cos(phi), slice radius rho = a sin(phi).
+  double polar_angle(double s, double a)
+  {
+    return std::atan2(std::sqrt(std::max(0.0, (a - s) * (a + s))), s);
+  }
+
+  // Integral over the heights between the polar angles phi1 < phi2 of the area
+  // of the slice disk (radius a sin(phi), centre at distance d from the axis)
+  // inside the circle of radius re about the axis, where the slice circle
+  // crosses the edge circle (the lens regime): ds = -a sin(phi) dphi. The polar
+  // angle keeps the integrand analytic at the poles (where rho(s) has a square
+  // root). At the tangency angles that end the lens regime the integrand goes
+  // like the distance to the power 3/2, and a z edge may cut the interval just
+  // beside one, so at both ends phi = phi1 + h t^2 (3 - 2 t), h = phi2 - phi1,
+  // maps t in [0, 1] onto the interval with a Jacobian 6 h t (1 - t) that
+  // makes the integrand smooth in t (a power 4 of the distance to the kink).
+  double lens_integral(double phi1, double phi2, double a, double d, double re)
+  {
+    const GaussRule &g = gauss_rule();
+    const double h = phi2 - phi1;
+    double sum = 0.0;
+    for (int i = 0; i < kGaussPoints; ++i) {
+      const double t = g.node[i];
+      const double rho = a * std::sin(phi1 + h * t * t * (3.0 - 2.0 * t));
+      sum += g.weight[i] * 6.0 * t * (1.0 - t) * rho * disk_intersection_area(rho, d, re);
+    }
+    return sum * h;
+  }
+
+  // The slice area inside the edge circle of radius re integrated over the
+  // heights s in [u, v] (0 <= u < v <= a above the centre): the slice disk
+  // contains the edge disk for s < s_lo (rho > d + re), crosses it for
+  // s_lo < s < s_hi, and misses it (d >= re) or lies inside it (d < re) for
+  // s > s_hi (rho < |d - re|). phi_lo, phi_hi: the polar angles of s_lo, s_hi.
+  struct EdgeCut {
+    double d, re, s_lo, s_hi, phi_lo, phi_hi;
+  };
+
+  double edge_integral(double u, double v, double a, const EdgeCut &c)
+  {
+    double sum = 0.0;
+    if (u < c.s_lo) sum += kPi * c.re * c.re * (std::min(v, c.s_lo) - u);
+    const double lu = std::max(u, c.s_lo), lv = std::min(v, c.s_hi);
+    if (lv > lu) {
+      const double phi_u = lu == c.s_lo ? c.phi_lo : polar_angle(lu, a);
+      const double phi_v = lv == c.s_hi ? c.phi_hi : polar_angle(lv, a);
+      sum += lens_integral(phi_v, phi_u, a, c.d, c.re);
+    }
+    if (v > c.s_hi && c.d < c.re) {
+      const double cu = std::max(u, c.s_hi);
+      sum += kPi * (a * a * (v - cu) - (v * v * v - cu * cu * cu) / 3.0);
+    }
+    return sum;
+  }
+}    // namespace
+
+CylindricalGrid::CylindricalGrid(const GridSpec &spec) : spec_(spec)
+{
+  if (spec.nr < 1 || spec.nz < 1 || spec.ntheta < 1)
+    throw std::invalid_argument("grid needs at least one bin in r, z and theta");
+  if (!(spec.r_lo >= 0.0) || !(spec.r_hi > spec.r_lo))
+    throw std::invalid_argument("grid needs 0 <= r_lo < r_hi");
+  if (!(spec.z_hi > spec.z_lo)) throw std::invalid_argument("grid needs z_lo < z_hi");
+}
+
+int CylindricalGrid::locate(double x, double y, double z) const
+{
+  const double dx = x - spec_.x0, dy = y - spec_.y0;
+  const double r = std::sqrt(dx * dx + dy * dy);
+  if (r < spec_.r_lo || r > spec_.r_hi || z < spec_.z_lo || z > spec_.z_hi) return -1;
+  int ir = static_cast<int>((r - spec_.r_lo) / dr());
+  int iz = static_cast<int>((z - spec_.z_lo) / dz());
+  if (ir >= spec_.nr) ir = spec_.nr - 1;
+  if (iz >= spec_.nz) iz = spec_.nz - 1;
+  return bin(ir, iz);
+}
+
+int CylindricalGrid::sector(double x, double y) const
+{
+  double theta = std::atan2(y - spec_.y0, x - spec_.x0);
+  if (theta < 0.0) theta += 2.0 * kPi;
+  int k = static_cast<int>(theta / (2.0 * kPi) * spec_.ntheta);
+  return k >= spec_.ntheta ? spec_.ntheta - 1 : k;
+}
+
+double CylindricalGrid::bin_volume(int b) const
+{
+  const int ir = b % spec_.nr;
+  const double r1 = r_edge(ir), r2 = r_edge(ir + 1);
+  return kPi * (r2 * r2 - r1 * r1) * dz();
+}
+
+double disk_intersection_area(double a, double d, double R)
+{
+  d = std::fabs(d);
+  if (!(a > 0.0) || !(R > 0.0)) return 0.0;
+  if (d >= a + R) return 0.0;    // disjoint or externally tangent
+  const double small = std::min(a, R);
+  if (d <= std::fabs(R - a)) return kPi * small * small;    // one inside the other
+  // Lens: the two circular segments cut off by the common chord, of half
+  // length c, at signed distances xa, xR from the centres; each segment is
+  // r^2 g(theta) with theta its half-angle. The factored product and the
+  // angles from atan2 (not acos) keep the area accurate near tangencies.
+  const double k = (a + R - d) * (d + a - R) * (d - a + R) * (d + a + R);
+  const double c = 0.5 * std::sqrt(std::max(0.0, k)) / d;
+  const double xa = 0.5 * (d * d + (a - R) * (a + R)) / d;
+  const double xR = 0.5 * (d * d + (R - a) * (R + a)) / d;
+  const double area =
+      a * a * segment_shape(std::atan2(c, xa)) + R * R * segment_shape(std::atan2(c, xR));
+  return std::clamp(area, 0.0, kPi * small * small);
+}
+
+// Volume of the sphere in each (r, z) bin. With rho(s) = sqrt(a^2 - s^2) the
+// radius of the horizontal slice at height z + s, the slice's area inside
+// the radial edge r_e is D(s) = disk_intersection_area(rho(s), d, r_e), and
+// the volume between two heights inside r_e is the integral of D, an even
+// function of s. So for every radial edge the cumulative integral
+// G(t) = int_0^t D ds is evaluated at the |heights| of the z edges (and at a),
+// splitting at the tangency heights s_lo (rho = d + r_e) and
+// s_hi (rho = |d - r_e|), where D changes form; only the lens part needs
+// quadrature. A bin's volume is then a double difference over its two z and
+// two r edges.
+void CylindricalGrid::sphere_overlaps(
+    double x, double y, double z, double a,
+    const std::function<void(int bin, double volume)> &visit) const
+{
+  if (!(a > 0.0)) return;
+  const double px = x - spec_.x0, py = y - spec_.y0;
+  const double d = std::sqrt(px * px + py * py);
+  const double zmin = std::max(z - a, spec_.z_lo), zmax = std::min(z + a, spec_.z_hi);
+  const double rmin = std::max(d - a, spec_.r_lo), rmax = std::min(d + a, spec_.r_hi);
+  if (!(zmax > zmin) || !(rmax > rmin)) return;
+
+  const double hz = dz(), hr = dr();
+  const int iz0 =
+      std::clamp(static_cast<int>(std::floor((zmin - spec_.z_lo) / hz)), 0, spec_.nz - 1);
+  const int iz1 =
+      std::clamp(static_cast<int>(std::ceil((zmax - spec_.z_lo) / hz)) - 1, iz0, spec_.nz - 1);
+  const int ir0 =
+      std::clamp(static_cast<int>(std::floor((rmin - spec_.r_lo) / hr)), 0, spec_.nr - 1);
+  const int ir1 =
+      std::clamp(static_cast<int>(std::ceil((rmax - spec_.r_lo) / hr)) - 1, ir0, spec_.nr - 1);
+  const int nzb = iz1 - iz0 + 1, nrb = ir1 - ir0 + 1;
+
+  // Heights of the z edges relative to the centre, clipped to [-a, a]; the
+  // outer ones are the clipped grid range.
+  std::vector<double> s(nzb + 1);
+  for (int j = 0; j <= nzb; ++j) s[j] = std::clamp(z_edge(iz0 + j) - z, -a, a);
+  s[0] = zmin - z;
+  s[nzb] = zmax - z;
+  // Their distinct absolute values, sorted.
+  std::vector<double> t(nzb + 1);
+  for (int j = 0; j <= nzb; ++j) t[j] = std::fabs(s[j]);
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  const int nt = static_cast<int>(t.size());
+
+  // cum[e * (nzb + 1) + j]: integral of D over [s[0], s[j]] for edge ir0 + e.
+  std::vector<double> cum((nrb + 1) * (nzb + 1), 0.0);
+  std::vector<double> g(nt);
+  for (int e = 0; e <= nrb; ++e) {
+    const double re = r_edge(ir0 + e);
+    if (!(re > 0.0) || re <= d - a) continue;    // the edge disk misses the sphere: D = 0
+    const double dm = d - re, dp = d + re;
+    EdgeCut cut;
+    cut.d = d;
+    cut.re = re;
+    cut.s_lo = std::sqrt(std::max(0.0, (a - dp) * (a + dp)));
+    cut.s_hi = std::sqrt(std::max(0.0, (a - dm) * (a + dm)));
+    cut.phi_lo = std::atan2(dp, cut.s_lo);
+    cut.phi_hi = std::atan2(std::fabs(dm), cut.s_hi);
+    double prev = 0.0, acc = 0.0;
+    for (int k = 0; k < nt; ++k) {
+      if (t[k] > prev) acc += edge_integral(prev, t[k], a, cut);
+      g[k] = acc;
+      prev = t[k];
+    }
+    double *c = &cum[e * (nzb + 1)];
+    auto signed_g = [&](double sj) {
+      const int k =
+          static_cast<int>(std::lower_bound(t.begin(), t.end(), std::fabs(sj)) - t.begin());
+      return sj < 0.0 ? -g[k] : g[k];
+    };
+    const double g0 = signed_g(s[0]);
+    for (int j = 0; j <= nzb; ++j) c[j] = signed_g(s[j]) - g0;
+  }
+
+  for (int jz = 0; jz < nzb; ++jz) {
+    for (int e = 0; e < nrb; ++e) {
+      const double *lo = &cum[e * (nzb + 1)], *hi = &cum[(e + 1) * (nzb + 1)];
+      const double v = (hi[jz + 1] - hi[jz]) - (lo[jz + 1] - lo[jz]);
+      if (v > 0.0) visit(bin(ir0 + e, iz0 + jz), v);
+    }
+  }
+}
+
+}    // namespace annulus

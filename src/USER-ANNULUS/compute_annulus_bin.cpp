@@ -1,0 +1,306 @@
+/* ----------------------------------------------------------------------
+   USER-ANNULUS: compute annulus/bin (see docs/compute_annulus_bin.rst)
+------------------------------------------------------------------------- */
+
+#include "compute_annulus_bin.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_annulus_base.h"
+#include "fix_annulus_wall.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Columns of the global array (1-based in LAMMPS: c_ID[bin][column]).
+enum Column {
+  COL_R,
+  COL_Z,
+  COL_COUNT,
+  COL_ETA,
+  COL_VR,
+  COL_VTHETA,
+  COL_VZ,
+  COL_T2R,
+  COL_T2THETA,
+  COL_T2Z,
+  COL_T2X,
+  COL_TFR,
+  COL_TFTHETA,
+  COL_TFZ,
+  COL_TFX,
+  NUM_COLUMNS
+};
+
+double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
+{
+  if (iarg >= narg) lmp->error->all(FLERR, "Compute annulus/bin: missing value for {}", what);
+  errno = 0;
+  char *end = nullptr;
+  const double value = std::strtod(arg[iarg], &end);
+  if (!utils::is_double(arg[iarg]) || errno == ERANGE || !std::isfinite(value))
+    lmp->error->all(FLERR, iarg, "Compute annulus/bin: {} must be a finite number, got '{}'", what,
+                    arg[iarg]);
+  return value;
+}
+
+int count(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
+{
+  if (iarg >= narg) lmp->error->all(FLERR, "Compute annulus/bin: missing value for {}", what);
+  if (!utils::is_integer(arg[iarg]) || std::atol(arg[iarg]) < 1 || std::atol(arg[iarg]) > 100000)
+    lmp->error->all(FLERR, iarg,
+                    "Compute annulus/bin: {} must be a whole number from 1 to 100000, got '{}'",
+                    what, arg[iarg]);
+  return std::atoi(arg[iarg]);
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   compute ID group annulus/bin (wall FIX-ID | radii R_i R_o) z (z_lo|base) z_hi
+       bin dr dz (sigma|box) [axis x0 y0] [diameter d] [sectors N]
+       [weighting centre|overlap]
+------------------------------------------------------------------------- */
+
+ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), diameter(0.0), overlap(false), table(nullptr), table_rows(0)
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR,
+               "Compute annulus/bin requires atom attributes radius and rmass (atom_style sphere)");
+
+  double r_lo = -1.0, r_hi = -1.0, z_lo = 0.0, z_hi = 0.0, x0 = 0.0, y0 = 0.0;
+  double dr = 0.0, dz = 0.0;
+  bool have_radii = false, have_z = false, have_bin = false, have_axis = false;
+  bool z_from_base = false, in_diameters = true, diameter_given = false;
+  int ntheta = 1, z_arg = -1;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string word = arg[iarg];
+    if (word == "wall") {
+      if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing fix ID after 'wall'");
+      wall_id = arg[iarg + 1];
+      auto *wall = wall_fix();
+      if (!wall)
+        error->all(FLERR, iarg + 1, "Compute annulus/bin: '{}' is not a fix annulus/wall",
+                   arg[iarg + 1]);
+      r_lo = wall->get_geometry().inner_radius();
+      r_hi = wall->get_geometry().outer_radius();
+      if (!have_axis) {
+        x0 = wall->get_geometry().x0();
+        y0 = wall->get_geometry().y0();
+      }
+      have_radii = true;
+      iarg += 2;
+    } else if (word == "radii") {
+      r_lo = number(lmp, narg, arg, iarg + 1, "inner radius");
+      r_hi = number(lmp, narg, arg, iarg + 2, "outer radius");
+      if (r_lo < 0.0 || r_hi <= r_lo)
+        error->all(FLERR, iarg + 1, "Compute annulus/bin: radii need 0 <= R_i < R_o, got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      have_radii = true;
+      iarg += 3;
+    } else if (word == "z") {
+      if (iarg + 1 < narg && strcmp(arg[iarg + 1], "base") == 0) {
+        z_from_base = true;
+      } else {
+        z_lo = number(lmp, narg, arg, iarg + 1, "z_lo");
+      }
+      z_hi = number(lmp, narg, arg, iarg + 2, "z_hi");
+      z_arg = iarg + 2;
+      have_z = true;
+      iarg += 3;
+    } else if (word == "bin") {
+      dr = number(lmp, narg, arg, iarg + 1, "radial bin width");
+      dz = number(lmp, narg, arg, iarg + 2, "vertical bin width");
+      if (dr <= 0.0 || dz <= 0.0)
+        error->all(FLERR, iarg + 1, "Compute annulus/bin: bin widths must be > 0, got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      if (iarg + 3 >= narg) error->all(FLERR, "Compute annulus/bin: 'bin' needs 'sigma' or 'box'");
+      if (strcmp(arg[iarg + 3], "sigma") == 0)
+        in_diameters = true;
+      else if (strcmp(arg[iarg + 3], "box") == 0)
+        in_diameters = false;
+      else
+        error->all(FLERR, iarg + 3, "Compute annulus/bin: bin units must be sigma or box, got '{}'",
+                   arg[iarg + 3]);
+      have_bin = true;
+      iarg += 4;
+    } else if (word == "axis") {
+      x0 = number(lmp, narg, arg, iarg + 1, "axis x0");
+      y0 = number(lmp, narg, arg, iarg + 2, "axis y0");
+      have_axis = true;
+      iarg += 3;
+    } else if (word == "diameter") {
+      diameter = number(lmp, narg, arg, iarg + 1, "diameter");
+      if (diameter <= 0.0)
+        error->all(FLERR, iarg + 1, "Compute annulus/bin: diameter must be > 0, got '{}'",
+                   arg[iarg + 1]);
+      diameter_given = true;
+      iarg += 2;
+    } else if (word == "sectors") {
+      ntheta = count(lmp, narg, arg, iarg + 1, "sectors");
+      iarg += 2;
+    } else if (word == "weighting") {
+      if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing value for weighting");
+      if (strcmp(arg[iarg + 1], "centre") == 0 || strcmp(arg[iarg + 1], "center") == 0)
+        overlap = false;
+      else if (strcmp(arg[iarg + 1], "overlap") == 0)
+        overlap = true;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Compute annulus/bin: weighting must be centre or overlap, got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "Compute annulus/bin: unknown keyword '{}'", word);
+    }
+  }
+  if (!have_radii) error->all(FLERR, "Compute annulus/bin: needs 'wall FIX-ID' or 'radii R_i R_o'");
+  if (!have_z) error->all(FLERR, "Compute annulus/bin: needs 'z z_lo z_hi' (z_lo may be 'base')");
+  if (!have_bin) error->all(FLERR, "Compute annulus/bin: needs 'bin dr dz sigma|box'");
+  if (z_from_base) {
+    auto bases = modify->get_fix_by_style("^annulus/base");
+    if (bases.empty())
+      error->all(FLERR, "Compute annulus/bin: 'z base' needs a fix annulus/base defined first");
+    z_lo = dynamic_cast<FixAnnulusBase *>(bases.front())->get_drive().mean_height();
+  }
+  if (z_hi <= z_lo)
+    error->all(FLERR, z_arg, "Compute annulus/bin: z_hi {} must be above z_lo {}", z_hi, z_lo);
+
+  if (!diameter_given) {
+    double local = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) local = std::max(local, 2.0 * atom->radius[i]);
+    MPI_Allreduce(&local, &diameter, 1, MPI_DOUBLE, MPI_MAX, world);
+    if (diameter <= 0.0)
+      error->all(FLERR, "Compute annulus/bin: no grains in the group yet; give 'diameter d'");
+  }
+  if (in_diameters) {
+    dr *= diameter;
+    dz *= diameter;
+  }
+
+  // Whole bins: the widths are rounded so that the bins tile the ranges.
+  annulus::GridSpec spec;
+  spec.r_lo = r_lo;
+  spec.r_hi = r_hi;
+  spec.z_lo = z_lo;
+  spec.z_hi = z_hi;
+  spec.nr = std::max(1L, std::lround((r_hi - r_lo) / dr));
+  spec.nz = std::max(1L, std::lround((z_hi - z_lo) / dz));
+  spec.ntheta = ntheta;
+  spec.x0 = x0;
+  spec.y0 = y0;
+  if (static_cast<double>(spec.nr) * spec.nz > 1.0e7)
+    error->all(FLERR, "Compute annulus/bin: {} x {} bins is too many", spec.nr, spec.nz);
+  grid = annulus::CylindricalGrid(spec);
+
+  array_flag = 1;
+  size_array_rows = grid.nbins();
+  size_array_cols = NUM_COLUMNS;
+  extarray = 0;
+  memory->create(table, size_array_rows, NUM_COLUMNS, "annulus/bin:table");
+  array = table;
+  table_rows = size_array_rows;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeAnnulusBin::~ComputeAnnulusBin()
+{
+  memory->destroy(table);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeAnnulusBin::init()
+{
+  if (!wall_id.empty() && !wall_fix())
+    error->all(FLERR, "Compute annulus/bin: fix {} no longer exists", wall_id);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixAnnulusWall *ComputeAnnulusBin::wall_fix() const
+{
+  if (wall_id.empty()) return nullptr;
+  return dynamic_cast<FixAnnulusWall *>(modify->get_fix_by_id(wall_id));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeAnnulusBin::local_grains(std::vector<annulus::Grain> &grains) const
+{
+  grains.clear();
+  double **x = atom->x, **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit)
+      grains.push_back(
+          {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], atom->rmass[i], atom->radius[i]});
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeAnnulusBin::add_sector_counts(const std::vector<annulus::Grain> &grains,
+                                          std::vector<double> &counts) const
+{
+  for (const auto &g : grains)
+    if (grid.locate(g.x, g.y, g.z) >= 0) counts[grid.sector(g.x, g.y)] += 1.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeAnnulusBin::compute_array()
+{
+  invoked_array = update->ntimestep;
+  using annulus::SampleSums;
+  annulus::FieldAccumulator one(grid, overlap, 1);
+  std::vector<annulus::Grain> grains;
+  local_grains(grains);
+  SampleSums sums = one.empty_sums();
+  one.add_grains(grains, sums);
+  std::vector<double> total(sums.values.size());
+  MPI_Allreduce(sums.values.data(), total.data(), static_cast<int>(total.size()), MPI_DOUBLE,
+                MPI_SUM, world);
+
+  for (int b = 0; b < grid.nbins(); b++) {
+    const double *s = &total[static_cast<size_t>(b) * SampleSums::kPerBin];
+    double *row = table[b];
+    const int ir = b % grid.nr(), iz = b / grid.nr();
+    row[COL_R] = grid.r_centre(ir);
+    row[COL_Z] = grid.z_centre(iz);
+    const double w = s[SampleSums::kWeight], wm = s[SampleSums::kMass];
+    row[COL_COUNT] = w;
+    row[COL_ETA] = s[SampleSums::kVolume] / grid.bin_volume(b);
+    for (int c = 0; c < 3; c++) row[COL_VR + c] = w > 0.0 ? s[SampleSums::kVelocity + c] / w : 0.0;
+    for (int c = 0; c < 4; c++) {
+      const double energy = s[SampleSums::kEnergy + c];
+      const double momentum = (c < 3) ? s[SampleSums::kMomentum + c] : s[SampleSums::kMomentumX];
+      const double second = w > 0.0 ? 0.5 * energy / w : 0.0;
+      row[COL_T2R + c] = second;
+      row[COL_TFR + c] =
+          (w > 0.0 && wm > 0.0) ? second - 0.5 * momentum * momentum / (wm * w) : 0.0;
+    }
+  }
+  array = table;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeAnnulusBin::memory_usage()
+{
+  return static_cast<double>(table_rows) * NUM_COLUMNS * sizeof(double);
+}

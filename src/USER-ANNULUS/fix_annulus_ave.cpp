@@ -1,0 +1,291 @@
+/* ----------------------------------------------------------------------
+   USER-ANNULUS: fix annulus/ave (see docs/fix_annulus_ave.rst)
+------------------------------------------------------------------------- */
+
+#include "fix_annulus_ave.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "compute_annulus_bin.h"
+#include "error.h"
+#include "fix_annulus_wall.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+enum AveOutput {
+  ROLL_CLASS,
+  STRENGTH,
+  STRENGTH_ERROR,
+  UPFLOW_RADIUS,
+  SAMPLES,
+  BLOCKS,
+  PSI_MAX,
+  PSI_MIN,
+  NUM_OUTPUTS
+};
+
+long whole_number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what, long lowest)
+{
+  if (iarg >= narg) lmp->error->all(FLERR, "Fix annulus/ave: missing value for {}", what);
+  if (!utils::is_integer(arg[iarg]) || std::atol(arg[iarg]) < lowest)
+    lmp->error->all(FLERR, iarg, "Fix annulus/ave: {} must be a whole number >= {}, got '{}'", what,
+                    lowest, arg[iarg]);
+  return std::atol(arg[iarg]);
+}
+
+double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
+{
+  if (iarg >= narg) lmp->error->all(FLERR, "Fix annulus/ave: missing value for {}", what);
+  errno = 0;
+  const double value = std::strtod(arg[iarg], nullptr);
+  if (!utils::is_double(arg[iarg]) || errno == ERANGE || !std::isfinite(value))
+    lmp->error->all(FLERR, iarg, "Fix annulus/ave: {} must be a finite number, got '{}'", what,
+                    arg[iarg]);
+  return value;
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   fix ID group annulus/ave Nevery compute-ID file FILE [block N] [write N]
+       [min_weight W] [band z1 z2] [significance s] [reduced yes|no]
+       [gravity g]
+------------------------------------------------------------------------- */
+
+FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), bins(nullptr), gravity_given(false), band_given(false), write_every(0),
+    analysed_samples(-1)
+{
+  if (narg < 7) utils::missing_cmd_args(FLERR, "fix annulus/ave", error);
+  const long every = whole_number(lmp, narg, arg, 3, "Nevery", 1);
+  if (every > 1000000000L) error->all(FLERR, 3, "Fix annulus/ave: Nevery {} is too large", arg[3]);
+  nevery = static_cast<int>(every);
+  compute_id = arg[4];
+  bins = dynamic_cast<ComputeAnnulusBin *>(modify->get_compute_by_id(compute_id));
+  if (!bins) error->all(FLERR, 4, "Fix annulus/ave: '{}' is not a compute annulus/bin", compute_id);
+  if (strcmp(arg[5], "file") != 0)
+    error->all(FLERR, 5, "Fix annulus/ave: expected 'file FILE' after the compute ID, got '{}'",
+               arg[5]);
+  path = arg[6];
+
+  int samples_per_block = 10;
+  settings.min_weight = 10.0;
+  settings.significance = 5.0;
+  int iarg = 7;
+  while (iarg < narg) {
+    const std::string word = arg[iarg];
+    if (word == "block") {
+      samples_per_block = static_cast<int>(whole_number(lmp, narg, arg, iarg + 1, "block", 1));
+      iarg += 2;
+    } else if (word == "write") {
+      write_every = whole_number(lmp, narg, arg, iarg + 1, "write", 1);
+      // Files are written on sampling steps.
+      if (write_every % nevery != 0)
+        error->all(FLERR, iarg + 1, "Fix annulus/ave: write {} must be a multiple of Nevery {}",
+                   arg[iarg + 1], nevery);
+      iarg += 2;
+    } else if (word == "min_weight") {
+      settings.min_weight = number(lmp, narg, arg, iarg + 1, "min_weight");
+      if (settings.min_weight < 0.0)
+        error->all(FLERR, iarg + 1, "Fix annulus/ave: min_weight must be >= 0, got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (word == "band") {
+      settings.band_lo = number(lmp, narg, arg, iarg + 1, "band z_from");
+      settings.band_hi = number(lmp, narg, arg, iarg + 2, "band z_to");
+      if (settings.band_hi <= settings.band_lo)
+        error->all(FLERR, iarg + 1, "Fix annulus/ave: band needs z_from < z_to, got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      band_given = true;
+      iarg += 3;
+    } else if (word == "significance") {
+      settings.significance = number(lmp, narg, arg, iarg + 1, "significance");
+      if (settings.significance <= 0.0)
+        error->all(FLERR, iarg + 1, "Fix annulus/ave: significance must be > 0, got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (word == "reduced") {
+      if (iarg + 1 >= narg) error->all(FLERR, "Fix annulus/ave: missing value for reduced");
+      settings.reduced = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
+      iarg += 2;
+    } else if (word == "gravity") {
+      settings.gravity = number(lmp, narg, arg, iarg + 1, "gravity");
+      if (settings.gravity <= 0.0)
+        error->all(FLERR, iarg + 1, "Fix annulus/ave: gravity must be > 0, got '{}'",
+                   arg[iarg + 1]);
+      gravity_given = true;
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "Fix annulus/ave: unknown keyword '{}'", word);
+    }
+  }
+  if (settings.reduced && !gravity_given) {
+    if (strcmp(update->unit_style, "si") == 0)
+      settings.gravity = 9.81;
+    else if (strcmp(update->unit_style, "cgs") == 0)
+      settings.gravity = 981.0;
+    else
+      error->all(FLERR, "Fix annulus/ave: reduced units need 'gravity g' with units {}",
+                 update->unit_style);
+  }
+
+  const annulus::CylindricalGrid &grid = bins->get_grid();
+  settings.source = "LAMMPS fix annulus/ave";
+  settings.diameter = bins->grain_diameter();
+  settings.overlap_weighting = bins->overlap_weighting();
+  settings.samples_per_block = samples_per_block;
+  if (!band_given) {
+    // The study's band: 2.5 to 5 grain diameters above the bottom of the grid.
+    settings.band_lo = grid.spec().z_lo + 2.5 * settings.diameter;
+    settings.band_hi = grid.spec().z_lo + 5.0 * settings.diameter;
+  }
+  accumulator = std::make_unique<annulus::FieldAccumulator>(grid, settings.overlap_weighting,
+                                                            samples_per_block);
+  if (grid.ntheta() > 1) sector_counts.assign(grid.ntheta(), 0.0);
+
+  vector_flag = 1;
+  size_vector = NUM_OUTPUTS;
+  global_freq = nevery;
+  extvector = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixAnnulusAve::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusAve::init()
+{
+  bins = dynamic_cast<ComputeAnnulusBin *>(modify->get_compute_by_id(compute_id));
+  if (!bins) error->all(FLERR, "Fix annulus/ave: compute {} no longer exists", compute_id);
+  // A compute redefined under the same ID must keep the grid being averaged.
+  const annulus::GridSpec &now = bins->get_grid().spec(), &then = accumulator->grid().spec();
+  if (now.nr != then.nr || now.nz != then.nz || now.ntheta != then.ntheta ||
+      now.r_lo != then.r_lo || now.r_hi != then.r_hi || now.z_lo != then.z_lo ||
+      now.z_hi != then.z_hi || now.x0 != then.x0 || now.y0 != then.y0)
+    error->all(FLERR, "Fix annulus/ave: the grid of compute {} changed since the fix was defined",
+               compute_id);
+
+  // Mean grain mass for the reduced units; the walls for Eq. (5).
+  double local[2] = {0.0, 0.0}, total[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & bins->groupbit) {
+      local[0] += atom->rmass[i];
+      local[1] += 1.0;
+    }
+  MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (total[1] > 0.0) settings.mass = total[0] / total[1];
+  if (auto *wall = bins->wall_fix()) {
+    settings.inner_radius = wall->get_geometry().inner_radius();
+    settings.outer_radius = wall->get_geometry().outer_radius();
+    settings.inner_restitution = wall->get_restitution(annulus::Wall::Inner);
+    settings.outer_restitution = wall->get_restitution(annulus::Wall::Outer);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusAve::sample()
+{
+  std::vector<annulus::Grain> grains;
+  bins->local_grains(grains);
+  annulus::SampleSums sums = accumulator->empty_sums();
+  accumulator->add_grains(grains, sums);
+  annulus::SampleSums total = accumulator->empty_sums();
+  MPI_Allreduce(sums.values.data(), total.values.data(), static_cast<int>(sums.values.size()),
+                MPI_DOUBLE, MPI_SUM, world);
+  accumulator->commit_sample(total);
+  if (!sector_counts.empty()) {
+    std::vector<double> local(sector_counts.size(), 0.0), all(sector_counts.size());
+    bins->add_sector_counts(grains, local);
+    MPI_Allreduce(local.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM,
+                  world);
+    for (size_t k = 0; k < all.size(); k++) sector_counts[k] += all[k];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusAve::end_of_step()
+{
+  sample();
+  if (write_every > 0 && update->ntimestep % write_every == 0) write_files();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusAve::post_run()
+{
+  if (accumulator->samples() > 0) write_files();
+}
+
+/* ---------------------------------------------------------------------- */
+
+const annulus::FieldAnalysis &FixAnnulusAve::current_analysis()
+{
+  if (analysed_samples != accumulator->samples()) {
+    analysis = annulus::analyse_fields(*accumulator, settings, sector_counts);
+    analysed_samples = accumulator->samples();
+  }
+  return analysis;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAnnulusAve::write_files()
+{
+  settings.time =
+      update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+  const annulus::FieldAnalysis &a = current_analysis();
+  if (comm->me != 0) return;
+  try {
+    annulus::write_field_files(path, *accumulator, a, settings);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Fix annulus/ave: {}", e.what());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAnnulusAve::compute_vector(int n)
+{
+  const annulus::FieldAnalysis &a = current_analysis();
+  const double stream_scale =
+      settings.reduced ? std::sqrt(settings.diameter / settings.gravity) : 1.0;
+  const double length_scale = settings.reduced ? 1.0 / settings.diameter : 1.0;
+  switch (n) {
+  case ROLL_CLASS:
+    return static_cast<double>(a.rolls.roll_class);
+  case STRENGTH:
+    return a.rolls.strength * stream_scale;
+  case STRENGTH_ERROR:
+    return a.rolls.strength_error * stream_scale;
+  case UPFLOW_RADIUS:
+    return a.rolls.upflow_radius * length_scale;
+  case SAMPLES:
+    return static_cast<double>(accumulator->samples());
+  case BLOCKS:
+    return static_cast<double>(accumulator->complete_blocks());
+  case PSI_MAX:
+    return a.rolls.positive.psi * stream_scale;
+  case PSI_MIN:
+    return a.rolls.negative.psi * stream_scale;
+  default:
+    return 0.0;
+  }
+}

@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-ANNULUS: fix annulus/ave, time averages of the fields of a compute
+   annulus/bin with block-averaging errors, the stream function and the roll
+   classification, written to text files and given as a global vector.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(annulus/ave,FixAnnulusAve);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_ANNULUS_AVE_H
+#define LMP_FIX_ANNULUS_AVE_H
+
+#include "fix.h"
+
+#include "annulus_field_file.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixAnnulusAve : public Fix {
+ public:
+  FixAnnulusAve(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void end_of_step() override;
+  void post_run() override;
+  double compute_vector(int) override;
+
+ private:
+  std::string compute_id, path;
+  class ComputeAnnulusBin *bins;
+  std::unique_ptr<annulus::FieldAccumulator> accumulator;
+  std::vector<double> sector_counts;    // summed over samples and ranks
+  annulus::FieldFileSettings settings;
+  bool gravity_given, band_given;
+  bigint write_every;
+  annulus::FieldAnalysis analysis;
+  long analysed_samples;    // samples the cached analysis covers, -1 for none
+
+  void sample();
+  const annulus::FieldAnalysis &current_analysis();
+  void write_files();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
