@@ -22,6 +22,8 @@ add_library(annulusplugin MODULE
   fix_annulus_base.cpp
   fix_annulus_wall.cpp)
 target_link_libraries(annulusplugin PRIVATE annulus_core lammps_shared)
+# Every symbol must resolve at link time, not at plugin load.
+target_link_options(annulusplugin PRIVATE -Wl,--no-undefined)
 set_target_properties(annulusplugin PROPERTIES
   PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")
