@@ -15,6 +15,7 @@ target_link_libraries(annulus_core PUBLIC "${FFTW3_LIBRARY}")
 
 # The plugin: one shared object registering every style of the package.
 add_library(annulusplugin MODULE
+  annulus_args.cpp
   annulus_plugin.cpp
   compute_annulus_bin.cpp
   fix_annulus_ave.cpp

@@ -4,6 +4,8 @@
 
 #include "compute_annulus_bin.h"
 
+#include "annulus_args.h"
+
 #include "atom.h"
 #include "error.h"
 #include "fix_annulus_base.h"
@@ -13,9 +15,7 @@
 #include "update.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -45,24 +45,13 @@ enum Column {
 
 double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
 {
-  if (iarg >= narg) lmp->error->all(FLERR, "Compute annulus/bin: missing value for {}", what);
-  errno = 0;
-  char *end = nullptr;
-  const double value = std::strtod(arg[iarg], &end);
-  if (!utils::is_double(arg[iarg]) || errno == ERANGE || !std::isfinite(value))
-    lmp->error->all(FLERR, iarg, "Compute annulus/bin: {} must be a finite number, got '{}'", what,
-                    arg[iarg]);
-  return value;
+  return AnnulusArgs::number(lmp, "Compute annulus/bin", narg, arg, iarg, what);
 }
 
 int count(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
 {
-  if (iarg >= narg) lmp->error->all(FLERR, "Compute annulus/bin: missing value for {}", what);
-  if (!utils::is_integer(arg[iarg]) || std::atol(arg[iarg]) < 1 || std::atol(arg[iarg]) > 100000)
-    lmp->error->all(FLERR, iarg,
-                    "Compute annulus/bin: {} must be a whole number from 1 to 100000, got '{}'",
-                    what, arg[iarg]);
-  return std::atoi(arg[iarg]);
+  return static_cast<int>(
+      AnnulusArgs::whole_number(lmp, "Compute annulus/bin", narg, arg, iarg, what, 1, 100000));
 }
 
 }    // namespace

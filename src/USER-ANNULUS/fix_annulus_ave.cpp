@@ -4,6 +4,8 @@
 
 #include "fix_annulus_ave.h"
 
+#include "annulus_args.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "compute_annulus_bin.h"
@@ -12,9 +14,7 @@
 #include "modify.h"
 #include "update.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -37,22 +37,13 @@ enum AveOutput {
 
 long whole_number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what, long lowest)
 {
-  if (iarg >= narg) lmp->error->all(FLERR, "Fix annulus/ave: missing value for {}", what);
-  if (!utils::is_integer(arg[iarg]) || std::atol(arg[iarg]) < lowest)
-    lmp->error->all(FLERR, iarg, "Fix annulus/ave: {} must be a whole number >= {}, got '{}'", what,
-                    lowest, arg[iarg]);
-  return std::atol(arg[iarg]);
+  return AnnulusArgs::whole_number(lmp, "Fix annulus/ave", narg, arg, iarg, what, lowest,
+                                   1000000000L);
 }
 
 double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
 {
-  if (iarg >= narg) lmp->error->all(FLERR, "Fix annulus/ave: missing value for {}", what);
-  errno = 0;
-  const double value = std::strtod(arg[iarg], nullptr);
-  if (!utils::is_double(arg[iarg]) || errno == ERANGE || !std::isfinite(value))
-    lmp->error->all(FLERR, iarg, "Fix annulus/ave: {} must be a finite number, got '{}'", what,
-                    arg[iarg]);
-  return value;
+  return AnnulusArgs::number(lmp, "Fix annulus/ave", narg, arg, iarg, what);
 }
 
 }    // namespace

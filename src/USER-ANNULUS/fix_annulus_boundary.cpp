@@ -4,6 +4,8 @@
 
 #include "fix_annulus_boundary.h"
 
+#include "annulus_args.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -20,9 +22,7 @@
 #include "update.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -578,16 +578,7 @@ double FixAnnulusBoundary::compute_scalar()
 
 double FixAnnulusBoundary::numeric_arg(int narg, char **arg, int iarg, const std::string &what)
 {
-  if (iarg >= narg) error->all(FLERR, "Fix {}: missing value for {}", style, what);
-  if (!utils::is_double(arg[iarg]))
-    error->all(FLERR, iarg, "Fix {}: {} must be a number, got '{}'", style, what, arg[iarg]);
-  // strtod rather than utils::numeric, whose range error names neither the
-  // style nor the argument.
-  errno = 0;
-  const double value = std::strtod(arg[iarg], nullptr);
-  if (errno == ERANGE || !std::isfinite(value))
-    error->all(FLERR, iarg, "Fix {}: {} must be a finite number, got '{}'", style, what, arg[iarg]);
-  return value;
+  return AnnulusArgs::number(lmp, std::string("Fix ") + style, narg, arg, iarg, what);
 }
 
 double FixAnnulusBoundary::positive_arg(int narg, char **arg, int iarg, const std::string &what)

@@ -89,8 +89,18 @@ void commit(FieldAccumulator &acc, const std::vector<Grain> &grains)
   acc.commit_sample(sums);
 }
 
-// Collects z-scores (value - expected) / error and checks their distribution:
-// all below `max_abs` and at least `min_fraction` within 3.
+// Collects z-scores (value - expected) / error and checks their
+// distribution. Every statistical test here uses 100 (or more) blocks of
+// independent samples, so a z-score is a t statistic with >= 99 degrees of
+// freedom: P(|t| > 3) = 0.0034, P(|t| > 5.5) = 3e-7, E t^2 = 1.02 and
+// Var t^2 = 2.15. The checks, each failing a correct code with probability
+// ~1e-5 or less:
+// - every |z| < 5.5 (a union bound: holds however the values correlate);
+// - at most k values beyond 3, k the larger of 5% of N and the count that
+//   Binomial(N, 0.0034) exceeds with probability < 1e-5;
+// - for N >= 30 the mean of z^2 within 1.02 -4 / +6 standard deviations
+//   sqrt(2.15 / N) (wider above: the tail is heavy, and correlated values
+//   widen it).
 struct ZScores {
   std::vector<double> z;
   void add(double value, const BinField &f)
@@ -98,26 +108,35 @@ struct ZScores {
     ASSERT_TRUE(std::isfinite(f.error) && f.error > 0.0) << "error " << f.error;
     z.push_back((f.value - value) / f.error);
   }
-  void check(double max_abs, double min_fraction) const
+  static int allowed_beyond_3(int n)
+  {
+    const double p = 0.0034;
+    double term = std::pow(1.0 - p, n), tail = 1.0;    // P(X = k), P(X > k - 1)
+    int k = 0;
+    for (; k < n; ++k) {
+      tail -= term;    // now P(X > k)
+      if (tail < 1e-5) break;
+      term *= (n - k) * p / ((k + 1) * (1.0 - p));
+    }
+    return std::max(k, static_cast<int>(0.05 * n));
+  }
+  void check() const
   {
     ASSERT_FALSE(z.empty());
-    int within = 0;
+    const int n = static_cast<int>(z.size());
+    int beyond = 0;
     double worst = 0.0, sum2 = 0.0;
     for (double v : z) {
-      within += std::fabs(v) < 3.0;
+      beyond += std::fabs(v) > 3.0;
       worst = std::max(worst, std::fabs(v));
       sum2 += v * v;
     }
-    EXPECT_LT(worst, max_abs);
-    EXPECT_GE(static_cast<double>(within) / z.size(), min_fraction);
-    // Mean z^2: for t with nu = 19 degrees of freedom (the fewest used here)
-    // E t^2 = nu / (nu - 2) = 1.12 and Var t^2 = 3.0, so over N values the
-    // mean lies within -4 and +5 (the tail is heavy) of its sqrt(3 / N);
-    // checked when N makes that informative.
-    if (z.size() >= 60) {
-      const double mean2 = sum2 / z.size(), sd = std::sqrt(3.0 / z.size());
-      EXPECT_GT(mean2, 1.12 - 4.0 * sd);
-      EXPECT_LT(mean2, 1.12 + 5.0 * sd);
+    EXPECT_LT(worst, 5.5);
+    EXPECT_LE(beyond, allowed_beyond_3(n)) << "of " << n;
+    if (n >= 30) {
+      const double mean2 = sum2 / n, sd = std::sqrt(2.15 / n);
+      EXPECT_GT(mean2, 1.02 - 4.0 * sd);
+      EXPECT_LT(mean2, 1.02 + 6.0 * sd);
     }
   }
 };
@@ -168,11 +187,10 @@ TEST(Fields, UniformGasEveryBinMatchesTheGlobalPackingFraction)
   // Centres uniform over the whole grid volume: with centre counting every
   // bin's expected eta is the global N V_grain / V_grid exactly (the centre
   // density is uniform and V_bin is the exact annular volume). 400 samples
-  // in 20 blocks: the z-scores are t-distributed with 19 degrees of freedom;
-  // P(|t| > 3) = 0.007, P(|t| > 6) = 1e-5 per bin, 110 bins.
+  // in 100 blocks, 110 bins (z-score checks: see ZScores).
   const Region reg{3.5, 14.5, 0.0, 10.0};
   const CylindricalGrid grid(make_spec(3.5, 14.5, 11, 0.0, 10.0, 10));
-  FieldAccumulator acc(grid, false, 20);
+  FieldAccumulator acc(grid, false, 4);
   std::mt19937_64 rng(101);
   const int n = 400;
   for (int s = 0; s < 400; ++s) commit(acc, random_grains(reg, n, rng));
@@ -184,7 +202,7 @@ TEST(Fields, UniformGasEveryBinMatchesTheGlobalPackingFraction)
     z.add(global, st[b].eta);
     volume_sum += st[b].eta.value * grid.bin_volume(b);
   }
-  z.check(6.0, 0.95);
+  z.check();
   // every centre is in some bin: the eta V_bin add up to N V_grain exactly
   EXPECT_NEAR(volume_sum, n * kGrainVolume, 1e-12 * n * kGrainVolume);
 }
@@ -247,7 +265,7 @@ TEST(Fields, UniformGasWallBinsOverlapWeightingIsTheLocalVolumeFraction)
            grid.bin_volume(grid.bin(ir, iz));
   };
 
-  FieldAccumulator overlap(grid, true, 50), centre(grid, false, 50);
+  FieldAccumulator overlap(grid, true, 10), centre(grid, false, 10);
   std::mt19937_64 rng(202);
   double total_volume = 0.0;
   for (int s = 0; s < samples; ++s) {
@@ -292,9 +310,9 @@ TEST(Fields, UniformGasWallBinsOverlapWeightingIsTheLocalVolumeFraction)
         EXPECT_NEAR(expected[b], bulk, 1e-6 * bulk);    // away from walls
       }
     }
-  // 20 blocks: t with 19 degrees of freedom, 64 and 36 bins.
-  z_overlap.check(6.0, 0.95);
-  z_centre.check(6.0, 0.95);
+  // 100 blocks; 64 and 36 bins
+  z_overlap.check();
+  z_centre.check();
   EXPECT_GT(layer1_excess / std::sqrt(layer1_var), 15.0);
 }
 
@@ -483,7 +501,7 @@ FieldAccumulator run_maxwell(const CylindricalGrid &grid, bool overlap, const Ma
                              int samples, unsigned seed)
 {
   const Region access{grid.spec().r_lo + kA, grid.spec().r_hi - kA, kA, grid.spec().z_hi - kA};
-  FieldAccumulator acc(grid, overlap, 10);
+  FieldAccumulator acc(grid, overlap, 2);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, std::sqrt(2.0 * c.T / kMass));
   for (int s = 0; s < samples; ++s) {
@@ -506,14 +524,14 @@ TEST(Fields, MaxwellianWithVerticalMeanFlow)
   // Isotropic Maxwellian (T in every Cartesian component, so in r and theta
   // too) plus a uniform mean flow U_z: Tf_k = T for k = r, theta, z, x and
   // T2_z = T + m U_z^2 / 2, the other T2_k = T; T_iso = 2 T_x + T_z gives 3T
-  // and 3T + m U_z^2 / 2. 200 samples in 20 blocks, ~25 grains per bin and
-  // sample: t statistics with 19 degrees of freedom over 12 bins x 14
-  // quantities; max |t| < 6 fails with probability ~2e-3 for a correct code.
-  // The block errors of Tf_z are also checked against the Gaussian theory,
-  // T sqrt(2 / n) for n grain samples in the bin: the squared ratio is
-  // ~chi^2_19 / 19, so each ratio lies in [0.45, 1.7] (P < 1e-4 outside)
-  // and their mean square over the 12 bins in 1 +- 0.4 (4 sigma of
-  // sqrt(2 / 19 / 12)).
+  // and 3T + m U_z^2 / 2. 200 samples in 100 blocks, ~25 grains per bin and
+  // sample; z-scores of Tf_k, T2_z and v_k over 12 bins (see ZScores), the
+  // other second moments and T_iso (nearly copies of those) each within 5.5
+  // errors. The block errors of Tf_z are also checked against the Gaussian
+  // theory, T sqrt(2 / n) for n grain samples in the bin: the squared ratio
+  // is ~chi^2_99 / 99, so each ratio lies in [0.6, 1.4] (P < 1e-8 outside)
+  // and their mean square over the 12 bins in 1 +- 0.2 (5 sigma of
+  // sqrt(2 / 99 / 12)).
   const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 3));
   const MaxwellCase c{0.7, 0.0, 0.0, 1.3};
   const double T = c.T, ez = 0.5 * kMass * c.uz * c.uz;
@@ -527,26 +545,31 @@ TEST(Fields, MaxwellianWithVerticalMeanFlow)
       ASSERT_TRUE(s.reliable);
       for (int k = 0; k < annulus::NUM_COMPONENTS; ++k) {
         z.add(T, s.fluctuation[k]);
-        z.add(k == COMP_Z ? T + ez : T, s.second_moment[k]);
+        const double t2 = k == COMP_Z ? T + ez : T;
+        if (k == COMP_Z)
+          z.add(t2, s.second_moment[k]);
+        else
+          EXPECT_NEAR(s.second_moment[k].value, t2, 5.5 * s.second_moment[k].error);
       }
-      z.add(3.0 * T, s.fluctuation_iso);
-      z.add(3.0 * T + ez, s.second_moment_iso);
+      EXPECT_NEAR(s.fluctuation_iso.value, 3.0 * T, 5.5 * s.fluctuation_iso.error);
+      EXPECT_NEAR(s.second_moment_iso.value, 3.0 * T + ez, 5.5 * s.second_moment_iso.error);
       z.add(0.0, s.velocity[COMP_R]);
       z.add(0.0, s.velocity[COMP_THETA]);
       z.add(c.uz, s.velocity[COMP_Z]);
-      z.add(c.uz * s.weight_per_sample / grid.bin_volume(b), s.number_flux[COMP_Z]);
+      const BinField &jz = s.number_flux[COMP_Z];
+      EXPECT_NEAR(jz.value, c.uz * s.weight_per_sample / grid.bin_volume(b), 5.5 * jz.error);
       if (!overlap) {
         const double n = s.weight_per_sample * acc.samples();
         const double ratio = s.fluctuation[COMP_Z].error / (T * std::sqrt(2.0 / n));
-        EXPECT_GT(ratio, 0.45);
-        EXPECT_LT(ratio, 1.7);
+        EXPECT_GT(ratio, 0.6);
+        EXPECT_LT(ratio, 1.4);
         mean_ratio2 += ratio * ratio / grid.nbins();
       }
     }
     if (!overlap) {
-      EXPECT_NEAR(mean_ratio2, 1.0, 0.4);
+      EXPECT_NEAR(mean_ratio2, 1.0, 0.2);
     }
-    z.check(6.0, 0.95);
+    z.check();
   }
 }
 
@@ -559,7 +582,7 @@ TEST(Fields, MaxwellianWithCylindricalMeanFlow)
   // sin(theta) + c_x averages to 0 over a bin and
   // Tf_x = T2_x = T + m (U_r^2 + U_theta^2) / 4 (the study's T_x of an
   // azimuthally averaged bin includes that, and so does T_iso = 2 T_x + T_z).
-  // Statistics as above.
+  // Statistics as above: z-scores of v_k and Tf_k, the rest within 5.5 errors.
   const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 3));
   const MaxwellCase c{0.7, 0.4, -0.9, 1.3};
   const double T = c.T, m = kMass;
@@ -573,14 +596,16 @@ TEST(Fields, MaxwellianWithCylindricalMeanFlow)
     for (int k = 0; k < 3; ++k) {
       z.add(u[k], s.velocity[k]);
       z.add(T, s.fluctuation[k]);
-      z.add(T + 0.5 * m * u[k] * u[k], s.second_moment[k]);
+      const double t2 = T + 0.5 * m * u[k] * u[k];
+      EXPECT_NEAR(s.second_moment[k].value, t2, 5.5 * s.second_moment[k].error);
     }
     z.add(T + ex, s.fluctuation[COMP_X]);
-    z.add(T + ex, s.second_moment[COMP_X]);
-    z.add(3.0 * T + 2.0 * ex, s.fluctuation_iso);
-    z.add(3.0 * T + 2.0 * ex + 0.5 * m * c.uz * c.uz, s.second_moment_iso);
+    EXPECT_NEAR(s.second_moment[COMP_X].value, T + ex, 5.5 * s.second_moment[COMP_X].error);
+    EXPECT_NEAR(s.fluctuation_iso.value, 3.0 * T + 2.0 * ex, 5.5 * s.fluctuation_iso.error);
+    const double t2_iso = 3.0 * T + 2.0 * ex + 0.5 * m * c.uz * c.uz;
+    EXPECT_NEAR(s.second_moment_iso.value, t2_iso, 5.5 * s.second_moment_iso.error);
   }
-  z.check(6.0, 0.95);
+  z.check();
 }
 
 // ---------------------------------------------------------------------------
@@ -767,7 +792,7 @@ TEST(Fields, PackingFractionProfileOfTheIdealGas)
   // [z1, z2] and [z_c - a, z_c + a]: the expected eta(z) is
   //   n_c A_access int_a^{H-a} Q(z_c) dz_c / (A_annulus dz),
   // a piecewise polynomial integrated exactly by Gauss-Legendre between its
-  // breakpoints z1 +- a, z2 +- a. Independent of sphere_overlaps. 20 blocks,
+  // breakpoints z1 +- a, z2 +- a. Independent of sphere_overlaps. 100 blocks,
   // 16 slabs. The profile must also be the volume-weighted mean of the bins'
   // eta, and equal (values and errors) to the eta of a grid with one radial
   // bin fed the same grains.
@@ -776,7 +801,7 @@ TEST(Fields, PackingFractionProfileOfTheIdealGas)
   const CylindricalGrid grid(make_spec(ri, ro, 3, 0.0, h, 16)),
       one(make_spec(ri, ro, 1, 0.0, h, 16));
   const int n = 60, samples = 1000;
-  FieldAccumulator acc(grid, true, 50), acc_one(one, true, 50), centre(grid, false, 50);
+  FieldAccumulator acc(grid, true, 10), acc_one(one, true, 10), centre(grid, false, 10);
   std::mt19937_64 rng(707);
   for (int s = 0; s < samples; ++s) {
     const auto grains = random_grains(access, n, rng);
@@ -826,10 +851,8 @@ TEST(Fields, PackingFractionProfileOfTheIdealGas)
     EXPECT_NEAR(profile[iz].value, st_one[iz].eta.value, 1e-9 * profile[iz].value);
     EXPECT_NEAR(profile[iz].error, st_one[iz].eta.error, 1e-6 * profile[iz].error);
   }
-  // Neighbouring slabs share grains (correlated z-scores): allow 2 of 16
-  // beyond 3 sigma.
-  z.check(6.0, 0.85);
-  z_cc.check(6.0, 0.85);
+  z.check();
+  z_cc.check();
 }
 
 TEST(Fields, TemperatureProfileOverAHeightBand)
@@ -846,7 +869,7 @@ TEST(Fields, TemperatureProfileOverAHeightBand)
   // fluctuation of the band), within 5 block errors. A band without bins is NaN.
   const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 6.0, 6));
   const Region access{4.0, 7.0, 0.5, 5.5};
-  FieldAccumulator acc(grid, false, 10);
+  FieldAccumulator acc(grid, false, 3);
   std::mt19937_64 rng(808);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int s = 0; s < 300; ++s) {
