@@ -392,9 +392,10 @@ void FixAnnulusBoundary::begin_contacts()
 const std::vector<int> &FixAnnulusBoundary::contact_candidates()
 {
   // The bound on displacements holds only when LAMMPS checks them every
-  // step, and the list only while group membership cannot change.
+  // step and rebuilds when needed (not with neigh_modify once yes), and the
+  // list only while group membership cannot change.
   const bool bounded = neighbor->dist_check && neighbor->every == 1 && neighbor->delay == 0 &&
-                       !group->dynamic[igroup];
+                       !neighbor->build_once && !group->dynamic[igroup];
   const bool stale = !bounded || update->setupflag || neighbor->ago == 0 || candidates_step < 0 ||
                      candidates_nlocal != atom->nlocal;
   if (!stale) return candidates;

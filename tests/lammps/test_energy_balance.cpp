@@ -130,3 +130,23 @@ TEST(ContactCandidates, SameTalliesAsExaminingEveryAtom)
 }
 
 }    // namespace
+
+namespace {
+
+// With neigh_modify once yes LAMMPS never rebuilds during a run, so there is
+// no displacement bound: a grain falling from far above the reach of the
+// base must still be caught by it.
+TEST(ContactCandidates, NeighModifyOnceStillCatchesAFallingGrain)
+{
+  LammpsSession lmp;
+  lmp.run(granular_box(0.1, -0.05, 0.1, 1.0e5, 0.91, 2.0e-6));
+  lmp.run("neigh_modify once yes\n"
+          "create_atoms 1 single 0.045 0 0.02 units box\n"
+          "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+          "fix base all annulus/base granular hooke 1e5 0.91 drive sawtooth 0 50\n"
+          "run 40000");    // falls 17.5 mm in 60 ms, bounces
+  EXPECT_GT(lmp.fix_vector("base", 3), 0.0) << "the grain never touched the base";
+  EXPECT_GT(lmp.gather("x", 3)[2], 0.0025);
+}
+
+}    // namespace
