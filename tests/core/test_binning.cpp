@@ -197,18 +197,6 @@ double total(const std::map<int, double> &v)
   return sum;
 }
 
-GridSpec make_spec(double r_lo, double r_hi, int nr, double z_lo, double z_hi, int nz)
-{
-  GridSpec s;
-  s.r_lo = r_lo;
-  s.r_hi = r_hi;
-  s.nr = nr;
-  s.z_lo = z_lo;
-  s.z_hi = z_hi;
-  s.nz = nz;
-  return s;
-}
-
 }    // namespace
 
 // ---------------------------------------------------------------------------
@@ -295,7 +283,7 @@ TEST(SphereOverlapReference, ClosedForms)
 
 TEST(SphereOverlaps, OneBinWhenWellInside)
 {
-  const CylindricalGrid g(make_spec(3.5, 14.5, 11, 0.0, 10.0, 10));
+  const CylindricalGrid g(GridSpec{3.5, 14.5, 11, 0.0, 10.0, 10});
   const double a = 0.3;
   const auto v = overlaps(g, 6.0 * std::cos(2.0), 6.0 * std::sin(2.0), 4.5, a);
   ASSERT_EQ(v.size(), 1u);
@@ -310,7 +298,7 @@ TEST(SphereOverlaps, SumsToSphereVolumeInsideTheGrid)
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const GridSpec &spec :
-       {make_spec(0.0, 4.0, 40, -1.0, 3.0, 40), make_spec(2.0, 6.0, 7, 0.0, 4.0, 3)}) {
+       {GridSpec{0.0, 4.0, 40, -1.0, 3.0, 40}, GridSpec{2.0, 6.0, 7, 0.0, 4.0, 3}}) {
     const CylindricalGrid g(spec);
     for (int k = 0; k < 300; ++k) {
       const double a = 0.5 * u(rng) + 0.02;
@@ -339,7 +327,7 @@ TEST(SphereOverlaps, ClosedFormCuts)
   const double a = 0.5, V = sphere_volume(a);
   // Viviani: grid r in [0, a/2] holds the window, split by a z edge through the centre.
   {
-    const CylindricalGrid g(make_spec(0.0, 0.25, 1, -1.0, 1.0, 2));
+    const CylindricalGrid g(GridSpec{0.0, 0.25, 1, -1.0, 1.0, 2});
     const auto v = overlaps(g, 0.25, 0.0, 0.0, a);
     const double viviani = 2.0 / 9.0 * (3.0 * kPi - 4.0) * a * a * a;
     ASSERT_EQ(v.size(), 2u);
@@ -348,7 +336,7 @@ TEST(SphereOverlaps, ClosedFormCuts)
   }
   // On the axis: the bins r < 0.3 and 0.3 < r < 0.6 (edge through the sphere).
   {
-    const CylindricalGrid g(make_spec(0.0, 0.6, 2, -1.0, 1.0, 1));
+    const CylindricalGrid g(GridSpec{0.0, 0.6, 2, -1.0, 1.0, 1});
     const auto v = overlaps(g, 0.0, 0.0, 0.1, a);
     const double inner = 4.0 / 3.0 * kPi * (std::pow(a, 3) - std::pow(a * a - 0.09, 1.5));
     EXPECT_NEAR(v.at(0), inner, kClaim * V);
@@ -395,7 +383,7 @@ TEST(SphereOverlaps, StraddlingEdgesMatchMonteCarlo)
   // A sphere straddling a radial and a z edge, off-centre axis; the volume
   // in each of the four bins by Monte Carlo in the sphere's bounding cube:
   // V_cube k / N, standard error V_cube sqrt(p (1 - p) / N). Tolerance 5 sigma.
-  GridSpec spec = make_spec(4.0, 5.0, 2, 0.0, 2.0, 2);
+  GridSpec spec = GridSpec{4.0, 5.0, 2, 0.0, 2.0, 2};
   spec.x0 = 1.5;
   spec.y0 = -0.7;
   const CylindricalGrid g(spec);
@@ -424,7 +412,7 @@ TEST(SphereOverlaps, StraddlingEdgesMatchMonteCarlo)
 TEST(SphereOverlaps, PartialCoverageAtTheGridBoundary)
 {
   const double a = 0.5, V = sphere_volume(a);
-  const CylindricalGrid g(make_spec(3.5, 14.5, 11, 0.0, 10.0, 10));
+  const CylindricalGrid g(GridSpec{3.5, 14.5, 11, 0.0, 10.0, 10});
   // through the base: the part above z = 0 is the sphere less a cap of height a - z
   for (double z : {0.3, 0.0, -0.2}) {
     const double c = a - z, cap = kPi * c * c * (3.0 * a - c) / 3.0;
@@ -456,10 +444,10 @@ TEST(SphereOverlaps, PartialCoverageAtTheGridBoundary)
 
 TEST(SphereOverlaps, OffCentreAxisIsATranslation)
 {
-  GridSpec shifted = make_spec(1.0, 4.0, 6, 0.0, 3.0, 6);
+  GridSpec shifted = GridSpec{1.0, 4.0, 6, 0.0, 3.0, 6};
   shifted.x0 = -2.0;
   shifted.y0 = 5.0;
-  const CylindricalGrid g0(make_spec(1.0, 4.0, 6, 0.0, 3.0, 6)), g1(shifted);
+  const CylindricalGrid g0(GridSpec{1.0, 4.0, 6, 0.0, 3.0, 6}), g1(shifted);
   const auto v0 = overlaps(g0, 2.2, 1.1, 1.4, 0.45);
   const auto v1 = overlaps(g1, 2.2 - 2.0, 1.1 + 5.0, 1.4, 0.45);
   ASSERT_EQ(v0.size(), v1.size());

@@ -43,18 +43,6 @@ constexpr double kA = 0.5;    // grain radius
 constexpr double kMass = 1.0;
 const double kGrainVolume = 4.0 / 3.0 * kPi * kA * kA * kA;
 
-GridSpec make_spec(double r_lo, double r_hi, int nr, double z_lo, double z_hi, int nz)
-{
-  GridSpec s;
-  s.r_lo = r_lo;
-  s.r_hi = r_hi;
-  s.nr = nr;
-  s.z_lo = z_lo;
-  s.z_hi = z_hi;
-  s.nz = nz;
-  return s;
-}
-
 // Uniform position in the annular region [r1, r2] x [z1, z2] (area-uniform in r).
 struct Region {
   double r1, r2, z1, z2;
@@ -189,7 +177,7 @@ TEST(Fields, UniformGasEveryBinMatchesTheGlobalPackingFraction)
   // density is uniform and V_bin is the exact annular volume). 400 samples
   // in 100 blocks, 110 bins (z-score checks: see ZScores).
   const Region reg{3.5, 14.5, 0.0, 10.0};
-  const CylindricalGrid grid(make_spec(3.5, 14.5, 11, 0.0, 10.0, 10));
+  const CylindricalGrid grid(GridSpec{3.5, 14.5, 11, 0.0, 10.0, 10});
   FieldAccumulator acc(grid, false, 4);
   std::mt19937_64 rng(101);
   const int n = 400;
@@ -228,7 +216,7 @@ TEST(Fields, UniformGasWallBinsOverlapWeightingIsTheLocalVolumeFraction)
   // where the true fraction is ~19% lower (the known wall bias).
   const double ri = 3.5, ro = 7.5, h = 4.0;
   const Region access{ri + kA, ro - kA, kA, h - kA};
-  const CylindricalGrid grid(make_spec(ri, ro, 8, 0.0, h, 8));
+  const CylindricalGrid grid(GridSpec{ri, ro, 8, 0.0, h, 8});
   const int n = 100, samples = 1000;
   const double nc = n / access.volume(), bulk = nc * kGrainVolume;
 
@@ -344,7 +332,7 @@ TEST(Fields, SolidBodyVerticalFlowIsExact)
 {
   // v = V z^: every weighting gives v_z = V, T2_z = m V^2 / 2 and zero
   // fluctuation in every component, to round-off (1e-12 relative).
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 4));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   const double V = 1.7, e = 0.5 * kMass * V * V;
   for (bool overlap : {false, true}) {
     const auto acc = run_flow(grid, overlap, [&](Grain &g) { g.vz = V; });
@@ -379,7 +367,7 @@ TEST(Fields, SolidBodyRadialFlowOfUniformSpeedIsExact)
   // weighting. The Cartesian T_x of the study sees the azimuthal variation of
   // the radial direction: T2_x = (m U^2 / 2) <cos^2 theta>, checked against
   // the test's own centre-counting sums.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 4));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   const double U = -0.8, e = 0.5 * kMass * U * U;
   auto flow = [&](Grain &g) {
     const double r = std::hypot(g.x, g.y);
@@ -423,7 +411,7 @@ TEST(Fields, SolidBodyRotation)
   // larger, so 1e-12 of T2_theta.) With overlap weighting the grains' weights
   // are fractional, so the mean radius is only bounded by the bin's reach
   // [r1 - a, r2 + a]; v_r, v_z and their fluctuations stay exactly zero.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 4));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   const double omega = 0.37, e = 0.5 * kMass * omega * omega;
   auto flow = [&](Grain &g) {
     g.vx = -omega * g.y;
@@ -474,7 +462,7 @@ TEST(Fields, SolidBodyRotation)
 TEST(Fields, GrainOnTheAxis)
 {
   // At r = 0 the radial and azimuthal directions are those of x and y.
-  const CylindricalGrid grid(make_spec(0.0, 2.0, 2, 0.0, 2.0, 1));
+  const CylindricalGrid grid(GridSpec{0.0, 2.0, 2, 0.0, 2.0, 1});
   FieldAccumulator acc(grid, false, 1);
   Grain g{0.0, 0.0, 1.0, 0.3, -0.4, 0.5, kMass, kA};
   SampleSums sums = acc.empty_sums();
@@ -532,7 +520,7 @@ TEST(Fields, MaxwellianWithVerticalMeanFlow)
   // is ~chi^2_99 / 99, so each ratio lies in [0.6, 1.4] (P < 1e-8 outside)
   // and their mean square over the 12 bins in 1 +- 0.2 (5 sigma of
   // sqrt(2 / 99 / 12)).
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 3));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 3});
   const MaxwellCase c{0.7, 0.0, 0.0, 1.3};
   const double T = c.T, ez = 0.5 * kMass * c.uz * c.uz;
   for (bool overlap : {false, true}) {
@@ -583,7 +571,7 @@ TEST(Fields, MaxwellianWithCylindricalMeanFlow)
   // Tf_x = T2_x = T + m (U_r^2 + U_theta^2) / 4 (the study's T_x of an
   // azimuthally averaged bin includes that, and so does T_iso = 2 T_x + T_z).
   // Statistics as above: z-scores of v_k and Tf_k, the rest within 5.5 errors.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 3));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 3});
   const MaxwellCase c{0.7, 0.4, -0.9, 1.3};
   const double T = c.T, m = kMass;
   const double ex = 0.25 * m * (c.ur * c.ur + c.utheta * c.utheta);
@@ -622,7 +610,7 @@ TEST(Fields, AlternatingMeanVelocityEntersTheWindowTemperature)
   // blocks of one snapshot each have Tf_z = 0, so their errors are 0 too
   // although the window value is m U^2 / 2: block errors only see variations
   // slower than a block.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 1, 0.0, 4.0, 1));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 1, 0.0, 4.0, 1});
   const Region access{4.0, 7.0, 0.5, 3.5};
   std::mt19937_64 rng(404);
   auto grains = random_grains(access, 10, rng);
@@ -657,7 +645,7 @@ TEST(Fields, AlternatingMeanVelocityWithThermalMotion)
   // degree of freedom of N). Both checked within 5 standard errors (blocks
   // of 2 snapshots for the window; the snapshot values' own scatter for the
   // mean); the two differ by m U^2 / 2, over 100 of those errors.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 1, 0.0, 4.0, 1));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 1, 0.0, 4.0, 1});
   const Region access{4.0, 7.0, 0.5, 3.5};
   std::mt19937_64 rng(505);
   const double T = 0.4, U = 0.9, e = 0.5 * kMass * U * U;
@@ -696,7 +684,7 @@ TEST(Fields, BlockErrorsExactSmallCase)
   // c {1, 0, 3}, c = V_grain / V_bin: sample standard deviation sqrt(7/3) c,
   // standard error sqrt(7/3) c / sqrt(3) = sqrt(7) c / 3. v_z from the two
   // blocks with grains only: {0.2, (3 * 0.6) / 3} -> error |0.2 - 0.6| / 2.
-  const CylindricalGrid grid(make_spec(1.0, 2.0, 1, 0.0, 1.0, 1));
+  const CylindricalGrid grid(GridSpec{1.0, 2.0, 1, 0.0, 1.0, 1});
   FieldAccumulator acc(grid, false, 1);
   auto grain = [](double vz) { return Grain{1.5, 0.0, 0.5, 0.0, 0.0, vz, kMass, kA}; };
   commit(acc, {grain(0.2)});
@@ -730,7 +718,7 @@ TEST(Fields, BlockErrorsExactSmallCase)
   EXPECT_NEAR(b2.velocity[COMP_Z].error, 0.1, 1e-15);    // blocks 0.05 and 0.25
 
   // an empty bin: velocities and temperatures undefined, eta 0
-  const CylindricalGrid two(make_spec(1.0, 3.0, 2, 0.0, 1.0, 1));
+  const CylindricalGrid two(GridSpec{1.0, 3.0, 2, 0.0, 1.0, 1});
   FieldAccumulator empty(two, false, 1);
   for (int s = 0; s < 3; ++s) commit(empty, {grain(0.1)});
   const auto e = empty.statistics(0.0)[1];
@@ -754,7 +742,7 @@ TEST(Fields, BlockErrorsMatchTheKnownStandardDeviationOfTheMean)
   // standard error ~ s / sqrt(n_total): squared ratios averaged likewise.
   // Blocks 5 times too short or long, or a missing sqrt(B), fail by far.
   const Region reg{2.0, 5.0, 0.0, 3.0};
-  const CylindricalGrid grid(make_spec(2.0, 5.0, 6, 0.0, 3.0, 5));
+  const CylindricalGrid grid(GridSpec{2.0, 5.0, 6, 0.0, 3.0, 5});
   const int n = 200, samples = 2000, spb = 10;
   FieldAccumulator acc(grid, false, spb);
   std::mt19937_64 rng(606);
@@ -798,8 +786,7 @@ TEST(Fields, PackingFractionProfileOfTheIdealGas)
   // bin fed the same grains.
   const double ri = 3.5, ro = 6.5, h = 4.0;
   const Region access{ri + kA, ro - kA, kA, h - kA};
-  const CylindricalGrid grid(make_spec(ri, ro, 3, 0.0, h, 16)),
-      one(make_spec(ri, ro, 1, 0.0, h, 16));
+  const CylindricalGrid grid(GridSpec{ri, ro, 3, 0.0, h, 16}), one(GridSpec{ri, ro, 1, 0.0, h, 16});
   const int n = 60, samples = 1000;
   FieldAccumulator acc(grid, true, 10), acc_one(one, true, 10), centre(grid, false, 10);
   std::mt19937_64 rng(707);
@@ -867,7 +854,7 @@ TEST(Fields, TemperatureProfileOverAHeightBand)
   // checked exactly against statistics(); statistically Tf_x = T(ir),
   // Tf_z = T2_z = T(ir) + m 0.5^2 / 2 (the two bins' opposite means count as
   // fluctuation of the band), within 5 block errors. A band without bins is NaN.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 6.0, 6));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 6.0, 6});
   const Region access{4.0, 7.0, 0.5, 5.5};
   FieldAccumulator acc(grid, false, 3);
   std::mt19937_64 rng(808);
@@ -922,7 +909,7 @@ TEST(Fields, SplitSumsAddUpLikeAnMpiReduction)
   // Two "ranks" each add half of the grains; the element-wise sum of their
   // SampleSums (what MPI_Allreduce with MPI_SUM does) committed once gives
   // the same statistics as all grains on one rank (to summation order).
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 4));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   const Region access{4.0, 7.0, 0.5, 3.5};
   std::mt19937_64 rng(909);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -960,7 +947,7 @@ TEST(Fields, BlockNumberFlux)
   // Per complete block, j_k of every bin; their mean over blocks is the
   // window's j_k when the window is whole blocks. A uniform vertical flow U
   // gives j_z = n U per block, and j_r = j_theta = 0.
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 4));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   const double U = 0.6;
   FieldAccumulator acc(grid, true, 3);
   std::mt19937_64 rng(111);
@@ -989,7 +976,7 @@ TEST(Fields, BlockNumberFlux)
 
 TEST(Fields, InvalidUse)
 {
-  const CylindricalGrid grid(make_spec(3.5, 7.5, 4, 0.0, 4.0, 4));
+  const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   EXPECT_THROW(FieldAccumulator(grid, false, 0), std::invalid_argument);
   FieldAccumulator acc(grid, false, 1);
   SampleSums wrong;
