@@ -45,23 +45,14 @@ namespace {
     return rule;
   }
 
-  // g(theta) = theta - sin(theta) cos(theta): the area of a circular segment
-  // of half-angle theta over r^2, by its series (x - sin x)/2 for x = 2 theta
-  // < 0.5 where the difference cancels.
-  double segment_shape(double theta)
+  // Area of the circular segment of a circle of radius r cut off by a chord
+  // of half length c at signed distance x from the centre (x^2 + c^2 = r^2):
+  // r^2 (theta - sin(theta) cos(theta)) = r^2 theta - c x with the half-angle
+  // theta = atan2(c, x). For a thin segment the two terms cancel to a
+  // relative error ~1e-16 / theta^2 of the result, i.e. ~1e-16 r^2 absolute.
+  double segment_area(double r, double x, double c)
   {
-    const double x = 2.0 * theta;
-    if (x < 0.5) {
-      // (x - sin x) / 2 = (1/2) sum_{n>=1} (-1)^{n+1} x^{2n+1} / (2n+1)!, to n = 7
-      static const double inverse_factorial[] = {
-          1.0 / 6.0,        1.0 / 120.0,        1.0 / 5040.0,         1.0 / 362880.0,
-          1.0 / 39916800.0, 1.0 / 6227020800.0, 1.0 / 1307674368000.0};
-      const double x2 = x * x;
-      double sum = 0.0;
-      for (int n = 6; n >= 0; --n) sum = inverse_factorial[n] - x2 * sum;
-      return 0.5 * x * x2 * sum;
-    }
-    return 0.5 * (x - std::sin(x));
+    return r * r * std::atan2(c, x) - c * x;
   }
 
   // Polar angle of the point at height s on a sphere of radius a, measured
@@ -165,15 +156,14 @@ double disk_intersection_area(double a, double d, double R)
   const double small = std::min(a, R);
   if (d <= std::fabs(R - a)) return kPi * small * small;    // one inside the other
   // Lens: the two circular segments cut off by the common chord, of half
-  // length c, at signed distances xa, xR from the centres; each segment is
-  // r^2 g(theta) with theta its half-angle. The factored product and the
-  // angles from atan2 (not acos) keep the area accurate near tangencies.
+  // length c, at signed distances xa, xR from the centres. The factored
+  // product and the angles from atan2 (not acos, whose argument is near 1
+  // there) keep the area accurate near tangencies.
   const double k = (a + R - d) * (d + a - R) * (d - a + R) * (d + a + R);
   const double c = 0.5 * std::sqrt(std::max(0.0, k)) / d;
   const double xa = 0.5 * (d * d + (a - R) * (a + R)) / d;
   const double xR = 0.5 * (d * d + (R - a) * (R + a)) / d;
-  const double area =
-      a * a * segment_shape(std::atan2(c, xa)) + R * R * segment_shape(std::atan2(c, xR));
+  const double area = segment_area(a, xa, c) + segment_area(R, xR, c);
   return std::clamp(area, 0.0, kPi * small * small);
 }
 

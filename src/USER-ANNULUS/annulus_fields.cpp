@@ -87,7 +87,6 @@ namespace {
     for (std::size_t i = 0; i < into.size(); ++i) into[i] += from[i];
   }
 
-
   // Sum of the SampleSums values of the bins `bins` (offsets into a flat
   // array) into `out`.
   void combine(const double *values, const std::vector<int> &bins, double *out)

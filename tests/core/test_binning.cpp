@@ -222,8 +222,14 @@ TEST(DiskIntersection, DisjointAndDegenerate)
   EXPECT_EQ(disk_intersection_area(-1.0, 0.5, 1.0), 0.0);
   // just inside external tangency the lens grows like h^{3/2}, h the depth:
   // its area is 4/3 sqrt(2 a R / (a + R)) h^{3/2} (1 + O(h))
-  const double h = 1e-6, lens = disk_intersection_area(0.5, 1.5 - h, 1.0);
-  EXPECT_NEAR(lens, 4.0 / 3.0 * std::sqrt(2.0 * 0.5 / 1.5) * std::pow(h, 1.5), 1e-5 * lens);
+  // (the O(h) correction is ~1e-6 at h = 1e-6). At h = 1e-10 the lens is
+  // 1e-15 of the disks and still accurate relatively (an acos form of the
+  // lens formula is off by ~1e-4 already at h = 1e-6); the rounding of
+  // d = 1.5 - h leaves ~1e-6 relative.
+  for (double h : {1e-6, 1e-10}) {
+    const double lens = disk_intersection_area(0.5, 1.5 - h, 1.0);
+    EXPECT_NEAR(lens, 4.0 / 3.0 * std::sqrt(2.0 * 0.5 / 1.5) * std::pow(h, 1.5), 1e-5 * lens);
+  }
 }
 
 TEST(DiskIntersection, EqualDisks)

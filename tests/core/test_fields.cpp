@@ -86,10 +86,15 @@ void commit(FieldAccumulator &acc, const std::vector<Grain> &grains)
 // - every |z| < 5.5 (a union bound: holds however the values correlate);
 // - at most k values beyond 3, k the larger of 5% of N and the count that
 //   Binomial(N, 0.0034) exceeds with probability < 1e-5;
-// - for N >= 30 the mean of z^2 within 1.02 -4 / +6 standard deviations
-//   sqrt(2.15 / N) (wider above: the tail is heavy, and correlated values
-//   widen it).
+// - for N >= 30 independent values (bins of centre counting; overlap
+//   weighting correlates neighbouring bins, several quantities of one bin
+//   correlate too) the mean of z^2 within 1.02 -4 / +6 standard deviations
+//   sqrt(2.15 / N) (wider above: the tail is heavy). Measured over 150 seeds
+//   its spread matches sqrt(2.15 / N) for those sets, and is up to twice
+//   that for the correlated ones.
 struct ZScores {
+  explicit ZScores(bool independent_values = false) : independent(independent_values) {}
+  bool independent;
   std::vector<double> z;
   void add(double value, const BinField &f)
   {
@@ -121,7 +126,7 @@ struct ZScores {
     }
     EXPECT_LT(worst, 5.5);
     EXPECT_LE(beyond, allowed_beyond_3(n)) << "of " << n;
-    if (n >= 30) {
+    if (independent && n >= 30) {
       const double mean2 = sum2 / n, sd = std::sqrt(2.15 / n);
       EXPECT_GT(mean2, 1.02 - 4.0 * sd);
       EXPECT_LT(mean2, 1.02 + 6.0 * sd);
@@ -184,7 +189,7 @@ TEST(Fields, UniformGasEveryBinMatchesTheGlobalPackingFraction)
   for (int s = 0; s < 400; ++s) commit(acc, random_grains(reg, n, rng));
   const double global = n * kGrainVolume / reg.volume();
   const auto st = acc.statistics();
-  ZScores z;
+  ZScores z(true);
   double volume_sum = 0.0;
   for (int b = 0; b < grid.nbins(); ++b) {
     z.add(global, st[b].eta);
@@ -270,7 +275,7 @@ TEST(Fields, UniformGasWallBinsOverlapWeightingIsTheLocalVolumeFraction)
   EXPECT_NEAR(total_volume, samples * n * kGrainVolume, 1e-10 * samples * n * kGrainVolume);
 
   const auto so = overlap.statistics(), sc = centre.statistics();
-  ZScores z_overlap, z_centre;
+  ZScores z_overlap, z_centre(true);
   double layer1_excess = 0.0, layer1_var = 0.0;
   for (int ir = 0; ir < grid.nr(); ++ir)
     for (int iz = 0; iz < grid.nz(); ++iz) {
@@ -804,7 +809,7 @@ TEST(Fields, PackingFractionProfileOfTheIdealGas)
   const double area = kPi * (ro * ro - ri * ri);
   const Gauss g(6);
   const auto st = acc.statistics(), st_one = acc_one.statistics();
-  ZScores z, z_cc;
+  ZScores z, z_cc(true);
   for (int iz = 0; iz < grid.nz(); ++iz) {
     const double z1 = grid.z_edge(iz), z2 = grid.z_edge(iz + 1);
     auto q = [&](double zc) {
