@@ -1,5 +1,7 @@
 #include "annulus_binning.h"
 
+#include "annulus_quadrature.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,38 +12,12 @@ namespace annulus {
 namespace {
   constexpr double kPi = 3.14159265358979323846264338327950288;
 
-  // Gauss-Legendre rule of kGaussPoints nodes on [0, 1], computed once by
-  // Newton iteration on the Legendre polynomial.
+  // Overlap volumes use a 16-point rule (12 points reach only 7e-10).
   constexpr int kGaussPoints = 16;
-  struct GaussRule {
-    std::array<double, kGaussPoints> node, weight;
-    GaussRule()
-    {
-      const int n = kGaussPoints;
-      for (int i = 0; i < n; ++i) {
-        double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
-        double dp = 1.0;
-        for (int iter = 0; iter < 100; ++iter) {
-          double p0 = 1.0, p1 = x;
-          for (int k = 2; k <= n; ++k) {
-            const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-            p0 = p1;
-            p1 = p2;
-          }
-          dp = n * (x * p1 - p0) / (x * x - 1.0);
-          const double step = p1 / dp;
-          x -= step;
-          if (std::fabs(step) < 1e-17) break;
-        }
-        node[i] = 0.5 * (1.0 - x);
-        weight[i] = 1.0 / ((1.0 - x * x) * dp * dp);    // (2 / ((1-x^2) P'^2)) / 2
-      }
-    }
-  };
 
-  const GaussRule &gauss_rule()
+  const GaussLegendre &gauss_rule()
   {
-    static const GaussRule rule;
+    static const GaussLegendre rule = gauss_legendre(kGaussPoints);
     return rule;
   }
 
@@ -74,7 +50,7 @@ namespace {
   // makes the integrand smooth in t (a power 4 of the distance to the kink).
   double lens_integral(double phi1, double phi2, double a, double d, double re)
   {
-    const GaussRule &g = gauss_rule();
+    const GaussLegendre &g = gauss_rule();
     const double h = phi2 - phi1;
     double sum = 0.0;
     for (int i = 0; i < kGaussPoints; ++i) {

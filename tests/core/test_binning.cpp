@@ -459,3 +459,26 @@ TEST(SphereOverlaps, OffCentreAxisIsATranslation)
   ASSERT_EQ(v0.size(), v1.size());
   for (const auto &kv : v0) EXPECT_NEAR(v1.at(kv.first), kv.second, 1e-13);
 }
+
+#include "annulus_quadrature.h"
+
+// The n-point Gauss-Legendre rule on [0, 1] integrates x^k exactly
+// (1 / (k + 1)) for k <= 2n - 1; for k = 2n it falls short by the remainder
+// (n!)^4 / ((2n + 1) ((2n)!)^2).
+TEST(GaussLegendre, ExactUpToDegreeTwoNMinusOne)
+{
+  for (int n : {1, 2, 6, 12, 16}) {
+    const annulus::GaussLegendre rule = annulus::gauss_legendre(n);
+    for (int k = 0; k <= 2 * n; ++k) {
+      double sum = 0.0;
+      for (int i = 0; i < n; ++i) sum += rule.weight[i] * std::pow(rule.node[i], k);
+      if (k <= 2 * n - 1) {
+        EXPECT_NEAR(sum, 1.0 / (k + 1), 1e-14) << "n " << n << " k " << k;
+      } else if (n <= 6) {
+        const double remainder = std::pow(std::tgamma(n + 1.0), 4) /
+                                 ((2 * n + 1) * std::pow(std::tgamma(2 * n + 1.0), 2));
+        EXPECT_NEAR(1.0 / (k + 1) - sum, remainder, 1e-6 * remainder) << "n " << n;
+      }
+    }
+  }
+}

@@ -15,6 +15,7 @@
 // (centre-counting bias at walls, wrong weights or bin volumes, temperatures
 // about the wrong mean, errors off by the block count) are many sigma.
 #include "annulus_fields.h"
+#include "annulus_quadrature.h"
 
 #include <gtest/gtest.h>
 
@@ -137,25 +138,11 @@ struct ZScores {
 // Gauss-Legendre rule on [0, 1].
 struct Gauss {
   std::vector<double> x, w;
-  explicit Gauss(int n) : x(n), w(n)
+  explicit Gauss(int n)
   {
-    for (int i = 0; i < n; ++i) {
-      double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1.0);
-        const double step = p1 / dp;
-        z -= step;
-        if (std::fabs(step) < 1e-16) break;
-      }
-      x[i] = 0.5 * (1.0 - z);
-      w[i] = 1.0 / ((1.0 - z * z) * dp * dp);
-    }
+    const annulus::GaussLegendre rule = annulus::gauss_legendre(n);
+    x = rule.node;
+    w = rule.weight;
   }
 };
 

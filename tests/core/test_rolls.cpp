@@ -16,6 +16,7 @@
 // The tolerances are stated where they are used, as multiples of the
 // standard deviation of the statistic checked.
 #include "annulus_rolls.h"
+#include "annulus_quadrature.h"
 
 #include <gtest/gtest.h>
 
@@ -58,27 +59,15 @@ CylindricalGrid make_grid(int nr = 22, int nz = 20)
   return CylindricalGrid(spec);
 }
 
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
+// Gauss-Legendre nodes and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double> &x, std::vector<double> &w)
 {
-  x.assign(n, 0.0);
-  w.assign(n, 0.0);
+  const annulus::GaussLegendre rule = annulus::gauss_legendre(n);
+  x.resize(n);
+  w.resize(n);
   for (int i = 0; i < n; ++i) {
-    double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (t * p1 - p0) / (t * t - 1.0);
-      const double step = p1 / dp;
-      t -= step;
-      if (std::fabs(step) < 1e-16) break;
-    }
-    x[i] = t;
-    w[i] = 2.0 / ((1.0 - t * t) * dp * dp);
+    x[i] = 2.0 * rule.node[i] - 1.0;
+    w[i] = 2.0 * rule.weight[i];
   }
 }
 
