@@ -118,13 +118,15 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
   a.bins = acc.statistics(settings.min_weight);
   std::vector<double> jz(grid.nbins());
   for (int b = 0; b < grid.nbins(); b++) jz[b] = a.bins[b].number_flux[COMP_Z].value;
-  // psi with block errors needs complete blocks; before the first one it is
-  // the window's psi without errors, which the classifier calls unclear.
+  // psi of the whole window (consistent with its j_z columns), with the
+  // errors of the complete blocks; before the first block there are no
+  // errors, which the classifier calls unclear.
+  a.psi = stream_function(grid, jz);
   if (acc.complete_blocks() >= 1)
-    a.psi = stream_function(grid, acc.block_number_flux(COMP_Z));
-  else
-    a.psi = stream_function(grid, jz);
-  a.rolls = classify_rolls(grid, a.psi, jz, settings.significance);
+    a.psi.error = stream_function(grid, acc.block_number_flux(COMP_Z)).error;
+  std::vector<bool> reliable(grid.nbins());
+  for (int b = 0; b < grid.nbins(); b++) reliable[b] = a.bins[b].reliable;
+  a.rolls = classify_rolls(grid, a.psi, jz, settings.significance, reliable);
   a.eta_profile = packing_fraction_profile(acc);
   const double lo = settings.band_lo, hi = settings.band_hi;
   a.temperature_profiles[0] = temperature_profile(acc, COMP_X, false, lo, hi);
@@ -137,8 +139,14 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
     double total = 0.0;
     for (double c : sector_counts) total += c;
     const double per_sample = acc.samples() > 0 ? total / acc.samples() : 0.0;
-    // The time average over S samples of N grains draws S N positions.
-    a.mode_noise = total > 0.0 ? random_mode_amplitude(per_sample * acc.samples()) : 0.0;
+    const int nmodes = static_cast<int>(a.mode_amplitudes.size());
+    a.mode_floor_independent.assign(nmodes, 0.0);
+    a.mode_floor_one_sample.assign(nmodes, 0.0);
+    if (total > 0.0)
+      for (int m = 1; m < nmodes; m++) {
+        a.mode_floor_independent[m] = random_mode_amplitude(total, m, grid.ntheta());
+        a.mode_floor_one_sample[m] = random_mode_amplitude(per_sample, m, grid.ntheta());
+      }
   }
   return a;
 }
@@ -209,10 +217,12 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
     File file(path + ".modes");
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "azimuthal modes of the time-averaged density");
-    std::fprintf(fp, "# random-placement amplitude for the grains sampled: %.6g\n", a.mode_noise);
-    std::fprintf(fp, "# columns: m amplitude\n");
+    std::fprintf(fp, "# floor_independent, floor_one_sample: amplitude of the mode for grains "
+                     "placed at random, all samples' grains independent or one sample's\n");
+    std::fprintf(fp, "# columns: m amplitude floor_independent floor_one_sample\n");
     for (size_t m = 0; m < a.mode_amplitudes.size(); m++)
-      std::fprintf(fp, "%zu %.8g\n", m, a.mode_amplitudes[m]);
+      std::fprintf(fp, "%zu %.8g %.6g %.6g\n", m, a.mode_amplitudes[m], a.mode_floor_independent[m],
+                   a.mode_floor_one_sample[m]);
     file.commit();
   }
 }

@@ -44,7 +44,10 @@ struct FieldAnalysis {
   std::vector<BinField> eta_profile;
   std::vector<BinField> temperature_profiles[4];    // T2_x, T2_z, Tf_x, Tf_z over the band
   std::vector<double> mode_amplitudes;              // m = 0..ntheta/2, empty without sectors
-  double mode_noise = 0.0;                          // random_mode_amplitude of the mean count
+  // The amplitude of each mode for grains placed at random (0 for m = 0):
+  // for every sample's grains independent (the total count over the window)
+  // and for one sample's grains (the floor when the samples are correlated).
+  std::vector<double> mode_floor_independent, mode_floor_one_sample;
 };
 
 FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSettings &settings,

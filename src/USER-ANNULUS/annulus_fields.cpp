@@ -31,19 +31,6 @@ namespace {
     return f >= F_VELOCITY && f < F_FLUX;
   }
 
-  double second_moment(const double *s, int k)
-  {
-    return 0.5 * s[SampleSums::kEnergy + k] / s[SampleSums::kWeight];
-  }
-
-  double fluctuation_moment(const double *s, int k)
-  {
-    const double p = k == COMP_X ? s[SampleSums::kMomentumX] : s[SampleSums::kMomentum + k];
-    const double w = s[SampleSums::kWeight], m = s[SampleSums::kMass];
-    if (!(m > 0.0)) return kNaN;
-    return second_moment(s, k) - 0.5 * p * p / (m * w);
-  }
-
   void fields(const double *s, double samples, double volume, double *f)
   {
     const double w = s[SampleSums::kWeight];
@@ -52,9 +39,10 @@ namespace {
     for (int k = 0; k < 3; ++k) f[F_FLUX + k] = s[SampleSums::kVelocity + k] / (samples * volume);
     if (w > 0.0) {
       for (int k = 0; k < 3; ++k) f[F_VELOCITY + k] = s[SampleSums::kVelocity + k] / w;
+      const BinTemperatures t = bin_temperatures(s);
       for (int k = 0; k < NUM_COMPONENTS; ++k) {
-        f[F_SECOND + k] = second_moment(s, k);
-        f[F_FLUCT + k] = fluctuation_moment(s, k);
+        f[F_SECOND + k] = t.second_moment[k];
+        f[F_FLUCT + k] = t.fluctuation[k];
       }
       f[F_SECOND_ISO] = 2.0 * f[F_SECOND + COMP_X] + f[F_SECOND + COMP_Z];
       f[F_FLUCT_ISO] = 2.0 * f[F_FLUCT + COMP_X] + f[F_FLUCT + COMP_Z];
@@ -86,16 +74,25 @@ namespace {
   {
     for (std::size_t i = 0; i < into.size(); ++i) into[i] += from[i];
   }
-
-  // Sum of the SampleSums values of the bins `bins` (offsets into a flat
-  // array) into `out`.
-  void combine(const double *values, const std::vector<int> &bins, double *out)
-  {
-    for (int v = 0; v < SampleSums::kPerBin; ++v) out[v] = 0.0;
-    for (int b : bins)
-      for (int v = 0; v < SampleSums::kPerBin; ++v) out[v] += values[b * SampleSums::kPerBin + v];
-  }
 }    // namespace
+
+BinTemperatures bin_temperatures(const double *s)
+{
+  BinTemperatures t;
+  const double w = s[SampleSums::kWeight], m = s[SampleSums::kMass];
+  for (int k = 0; k < NUM_COMPONENTS; ++k) {
+    t.second_moment[k] = w > 0.0 ? 0.5 * s[SampleSums::kEnergy + k] / w : kNaN;
+    t.fluctuation[k] = kNaN;
+  }
+  if (w > 0.0 && m > 0.0) {
+    for (int k = COMP_R; k <= COMP_Z; ++k) {
+      const double p = s[SampleSums::kMomentum + k];
+      t.fluctuation[k] = t.second_moment[k] - 0.5 * p * p / (m * w);
+    }
+    t.fluctuation[COMP_X] = 0.5 * (t.fluctuation[COMP_R] + t.fluctuation[COMP_THETA]);
+  }
+  return t;
+}
 
 FieldAccumulator::FieldAccumulator(const CylindricalGrid &grid, bool overlap_weighting,
                                    int samples_per_block) :
@@ -149,7 +146,6 @@ void FieldAccumulator::add_grain(const Grain &grain, SampleSums &sums) const
       s[SampleSums::kVelocity + k] += w * v[k];
     }
     for (int k = 0; k < NUM_COMPONENTS; ++k) s[SampleSums::kEnergy + k] += w * m * v[k] * v[k];
-    s[SampleSums::kMomentumX] += w * m * v[COMP_X];
   };
 
   if (overlap_weighting_ && volume > 0.0) {
@@ -282,23 +278,32 @@ std::vector<BinField> temperature_profile(const FieldAccumulator &acc, Component
   const CylindricalGrid &grid = acc.grid();
   const int nr = grid.nr(), nz = grid.nz();
   std::vector<BinField> out(nr);
-  auto temperature = [&](const double *s) {
-    if (!(s[SampleSums::kWeight] > 0.0)) return kNaN;
-    return fluctuation ? fluctuation_moment(s, component) : second_moment(s, component);
+  // Count-weighted mean of the bins' temperatures; NaN without grains.
+  auto band_temperature = [&](const std::vector<double> &values, const std::vector<int> &bins) {
+    double weight = 0.0, weighted = 0.0;
+    for (int b : bins) {
+      const double *s = &values[static_cast<std::size_t>(b) * SampleSums::kPerBin];
+      const double w = s[SampleSums::kWeight];
+      if (!(w > 0.0)) continue;
+      const BinTemperatures t = bin_temperatures(s);
+      const double value = fluctuation ? t.fluctuation[component] : t.second_moment[component];
+      if (std::isnan(value)) continue;
+      weight += w;
+      weighted += w * value;
+    }
+    return weight > 0.0 ? weighted / weight : kNaN;
   };
-  double s[SampleSums::kPerBin];
   for (int ir = 0; ir < nr; ++ir) {
     std::vector<int> bins;
     for (int iz = 0; iz < nz; ++iz) {
       const double zc = grid.z_centre(iz);
       if (zc >= z_from && zc <= z_to) bins.push_back(grid.bin(ir, iz));
     }
-    combine(acc.window_sums().data(), bins, s);
-    out[ir].value = temperature(s);
+    out[ir].value = band_temperature(acc.window_sums(), bins);
     Moments mom;
     for (const auto &block : acc.block_sums()) {
-      combine(block.data(), bins, s);
-      if (s[SampleSums::kWeight] > 0.0) mom.add(temperature(s));
+      const double t = band_temperature(block, bins);
+      if (!std::isnan(t)) mom.add(t);
     }
     out[ir].error = mom.standard_error();
   }

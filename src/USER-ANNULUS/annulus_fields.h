@@ -9,9 +9,14 @@
 //   eta          mean over samples of sum_i w_i V_i / V_bin
 //   v_k          sum w v_k / sum w, k = r, theta, z (window-weighted mean)
 //   T2_k         (1/2) sum w m v_k^2 / sum w        (second moment, the study's)
-//   Tf_k         T2_k - (1/2) (sum w m v_k)^2 / (sum w m sum w)
+//   Tf_k         T2_k - (1/2) (sum w m v_k)^2 / (sum w m sum w), k = r, theta, z
 //                (fluctuation about the window's local mean velocity)
-//   k = r, theta, z and x (the Cartesian horizontal x of the study)
+//   T2_x         (1/2) sum w m v_x^2 / sum w (the Cartesian horizontal x of the
+//                study, the second moment taken as it is)
+//   Tf_x         (Tf_r + Tf_theta) / 2: the fluctuation of v_x about the local
+//                mean velocity, averaged round the ring. (The ring mean of v_x
+//                itself vanishes, so subtracting it would leave the mean
+//                flow's energy in Tf_x.)
 //   T_iso        2 T_x + T_z (the study's isotropic combination), both forms
 // Samples are grouped into blocks of `samples_per_block`; each block gives
 // its own value of every field, and the standard error of a field is the
@@ -41,14 +46,13 @@ struct Grain {
 // Per-bin sums of one sample, in a flat array that an MPI adapter can reduce
 // with MPI_SUM before handing it back (values per bin, bin-major).
 struct SampleSums {
-  static constexpr int kWeight = 0;        // sum w
-  static constexpr int kVolume = 1;        // sum w V_grain
-  static constexpr int kMass = 2;          // sum w m
-  static constexpr int kMomentum = 3;      // 3 values: sum w m v_k, k = r, theta, z
-  static constexpr int kVelocity = 6;      // 3 values: sum w v_k, k = r, theta, z
-  static constexpr int kEnergy = 9;        // 4 values: sum w m v_k^2, k = r, theta, z, x
-  static constexpr int kMomentumX = 13;    // sum w m v_x
-  static constexpr int kPerBin = 14;
+  static constexpr int kWeight = 0;      // sum w
+  static constexpr int kVolume = 1;      // sum w V_grain
+  static constexpr int kMass = 2;        // sum w m
+  static constexpr int kMomentum = 3;    // 3 values: sum w m v_k, k = r, theta, z
+  static constexpr int kVelocity = 6;    // 3 values: sum w v_k, k = r, theta, z
+  static constexpr int kEnergy = 9;      // 4 values: sum w m v_k^2, k = r, theta, z, x
+  static constexpr int kPerBin = 13;
   std::vector<double> values;    // nbins * kPerBin
 };
 
@@ -67,6 +71,14 @@ struct BinStatistics {
   BinField number_flux[3];    // j_k = n v_k = (sum w v_k) / (samples V_bin), k = r, theta, z
   bool reliable = false;      // enough samples with grains (see min_weight)
 };
+
+// T2_k and Tf_k (k = r, theta, z, x) of one bin from its SampleSums values
+// (kPerBin of them, summed over any number of samples); NaN without grains.
+struct BinTemperatures {
+  double second_moment[NUM_COMPONENTS];
+  double fluctuation[NUM_COMPONENTS];
+};
+BinTemperatures bin_temperatures(const double *sums);
 
 class FieldAccumulator {
  public:
@@ -119,8 +131,11 @@ class FieldAccumulator {
 // (volume-weighted mean of the bins' eta), with its error.
 std::vector<BinField> packing_fraction_profile(const FieldAccumulator &acc);
 // Radial profile of a temperature component over the height band
-// [z_from, z_to] (bins whose centre lies in it), weighted by the bins' grain
-// counts: fluctuation (true) or second moment (false).
+// [z_from, z_to] (bins whose centre lies in it): the mean of the bins' own
+// temperatures weighted by their grain counts, fluctuation (true) or second
+// moment (false). Each bin's fluctuation is about its own mean velocity, so a
+// mean flow that changes with height inside the band is not counted as
+// temperature.
 std::vector<BinField> temperature_profile(const FieldAccumulator &acc, Component component,
                                           bool fluctuation, double z_from, double z_to);
 

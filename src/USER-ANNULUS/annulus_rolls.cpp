@@ -101,37 +101,42 @@ const char *roll_class_name(RollClass roll_class)
 }
 
 RollClassification classify_rolls(const CylindricalGrid &grid, const StreamFunction &psi,
-                                  const std::vector<double> &jz, double significance)
+                                  const std::vector<double> &jz, double significance,
+                                  const std::vector<bool> &usable)
 {
   check_field(grid, jz, "classify_rolls");
   const int nr = grid.nr(), nz = grid.nz(), ne = nr + 1;
   const std::size_t n = static_cast<std::size_t>(ne) * nz;
   if (psi.nr_edges != ne || psi.nz != nz || psi.psi.size() != n || psi.error.size() != n)
     throw std::invalid_argument("classify_rolls: the stream function does not match the grid");
+  if (!usable.empty() && usable.size() != static_cast<std::size_t>(grid.nbins()))
+    throw std::invalid_argument("classify_rolls: usable has " + std::to_string(usable.size()) +
+                                " flags, the grid " + std::to_string(grid.nbins()) + " bins");
 
   RollClassification out;
   out.significance = significance;
 
-  // The extrema over the interior edges (the edge at r_hi carries the net
-  // flux, ~0 by mass conservation, and the one at r_lo is 0 by definition).
-  int pos = -1, neg = -1;
-  for (int iz = 0; iz < nz; ++iz)
-    for (int ir = 1; ir < nr; ++ir) {
-      const int i = iz * ne + ir;
-      if (pos < 0 || psi.psi[i] > psi.psi[pos]) pos = i;
-      if (neg < 0 || psi.psi[i] < psi.psi[neg]) neg = i;
-    }
-  auto fill = [&](int i, RollCell &cell, double sign) {
-    cell.psi = psi.psi[i];
-    cell.error = psi.error[i];
-    cell.r = grid.r_edge(i % ne);
-    cell.z = grid.z_centre(i / ne);
+  // The extreme point of each sign; it counts when it is significant. (Taking
+  // the most significant point instead would test every point and multiply
+  // the false rolls of noise several times.)
+  auto find_cell = [&](double sign, RollCell &cell) {
+    int extreme = -1;
+    for (int iz = 0; iz < nz; ++iz)
+      for (int ir = 1; ir < nr; ++ir) {
+        if (!usable.empty() && !(usable[grid.bin(ir - 1, iz)] && usable[grid.bin(ir, iz)]))
+          continue;
+        const int i = iz * ne + ir;
+        if (extreme < 0 || sign * psi.psi[i] > sign * psi.psi[extreme]) extreme = i;
+      }
+    if (extreme < 0) return;
+    cell.psi = psi.psi[extreme];
+    cell.error = psi.error[extreme];
+    cell.r = grid.r_edge(extreme % ne);
+    cell.z = grid.z_centre(extreme / ne);
     cell.significant = significant(sign * cell.psi, cell.error, significance);
   };
-  if (pos >= 0) {
-    fill(pos, out.positive, 1.0);
-    fill(neg, out.negative, -1.0);
-  }
+  find_cell(1.0, out.positive);
+  find_cell(-1.0, out.negative);
 
   const bool p = out.positive.significant, m = out.negative.significant;
   if (p && !m) {

@@ -61,13 +61,19 @@ struct RollClassification {
   double significance = 0.0;    // the multiple of the error used
 };
 
-// The cells are the largest and the smallest psi over the interior edges
-// (ir_edge = 1..nr-1; r_lo has psi = 0 by definition and r_hi only the net
-// flux, ~0 by mass conservation). A cell counts when psi there has the
-// cell's sign and |psi| exceeds `significance` times its standard error,
-// the error being finite and > 0,
-// so the classifier needs block errors: a stream function with errors all 0
-// (the single-field overload) or NaN (one block) is always unclear.
+// The cells are searched over the interior edges (ir_edge = 1..nr-1; r_lo
+// has psi = 0 by definition and r_hi only the net flux, ~0 by mass
+// conservation), and only where both bins beside the edge are usable (all
+// of them when `usable` is empty; fix annulus/ave passes the bins'
+// reliability, so that sparse bins, whose few blocks give untrustworthy
+// errors, cannot make or hide a cell). The positive cell is the largest psi
+// and the negative cell the smallest over those edges. A cell counts when
+// psi there has the cell's sign and |psi| exceeds `significance` times its
+// standard error, the error being finite and > 0. (Testing every point for
+// significance instead of the extremes would multiply the false rolls of
+// noise several times: measured 0.8% instead of 0.15% below.) The
+// classifier needs block errors: a stream function with errors all 0 (the
+// single-field overload) or NaN (one block) is always unclear.
 // Clockwise: only the positive cell counts; counterclockwise: only the
 // negative; double: both, the negative one at smaller r; otherwise unclear.
 // The default of 5 keeps noise alone from passing over grids of hundreds to
@@ -76,9 +82,10 @@ struct RollClassification {
 // ratio has Student-t tails: for noise alone on a 22 x 20 grid the measured
 // rate of a class other than unclear is 0.5% with 20 blocks, 0.15% with 30
 // and 0.06% with 50 (tests/core/test_rolls.cpp). Throws
-// std::invalid_argument when psi or jz does not match the grid.
+// std::invalid_argument when psi, jz or usable does not match the grid.
 RollClassification classify_rolls(const CylindricalGrid &grid, const StreamFunction &psi,
-                                  const std::vector<double> &jz, double significance = 5.0);
+                                  const std::vector<double> &jz, double significance = 5.0,
+                                  const std::vector<bool> &usable = {});
 
 }    // namespace annulus
 

@@ -275,13 +275,10 @@ void ComputeAnnulusBin::compute_array()
     row[COL_COUNT] = w;
     row[COL_ETA] = s[SampleSums::kVolume] / grid.bin_volume(b);
     for (int c = 0; c < 3; c++) row[COL_VR + c] = w > 0.0 ? s[SampleSums::kVelocity + c] / w : 0.0;
+    const annulus::BinTemperatures t = annulus::bin_temperatures(s);
     for (int c = 0; c < 4; c++) {
-      const double energy = s[SampleSums::kEnergy + c];
-      const double momentum = (c < 3) ? s[SampleSums::kMomentum + c] : s[SampleSums::kMomentumX];
-      const double second = w > 0.0 ? 0.5 * energy / w : 0.0;
-      row[COL_T2R + c] = second;
-      row[COL_TFR + c] =
-          (w > 0.0 && wm > 0.0) ? second - 0.5 * momentum * momentum / (wm * w) : 0.0;
+      row[COL_T2R + c] = w > 0.0 ? t.second_moment[c] : 0.0;
+      row[COL_TFR + c] = (w > 0.0 && wm > 0.0) ? t.fluctuation[c] : 0.0;
     }
   }
   array = table;

@@ -358,7 +358,8 @@ TEST(Fields, SolidBodyRadialFlowOfUniformSpeedIsExact)
   // v = U r^ (uniform speed): v_r = U, T2_r = m U^2 / 2, Tf_r = 0 for any
   // weighting. The Cartesian T_x of the study sees the azimuthal variation of
   // the radial direction: T2_x = (m U^2 / 2) <cos^2 theta>, checked against
-  // the test's own centre-counting sums.
+  // the test's own centre-counting sums, while the fluctuation about the
+  // local mean flow, Tf_x = (Tf_r + Tf_theta) / 2, is 0.
   const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 4});
   const double U = -0.8, e = 0.5 * kMass * U * U;
   auto flow = [&](Grain &g) {
@@ -384,6 +385,7 @@ TEST(Fields, SolidBodyRadialFlowOfUniformSpeedIsExact)
       EXPECT_NEAR(st[b].fluctuation[COMP_R].value, 0.0, 1e-12 * e);
       EXPECT_NEAR(st[b].second_moment[COMP_THETA].value, 0.0, 1e-12 * e);
       EXPECT_NEAR(st[b].fluctuation[COMP_THETA].value, 0.0, 1e-12 * e);
+      EXPECT_NEAR(st[b].fluctuation[COMP_X].value, 0.0, 1e-12 * e);
       if (!overlap) {
         EXPECT_NEAR(st[b].second_moment[COMP_X].value, e * cos2[b] / w[b], 1e-12 * e);
       }
@@ -439,6 +441,7 @@ TEST(Fields, SolidBodyRotation)
           EXPECT_NEAR(mean_r, sr[b] / w[b], 1e-13 * grid.r_centre(ir));
           EXPECT_NEAR(s.second_moment[COMP_THETA].value, scale, 1e-12 * scale);
           EXPECT_NEAR(s.fluctuation[COMP_THETA].value, e * var_r, 1e-12 * scale);
+          EXPECT_NEAR(s.fluctuation[COMP_X].value, 0.5 * e * var_r, 1e-12 * scale);
           EXPECT_LE(s.fluctuation[COMP_THETA].value, e * 0.25 * grid.dr() * grid.dr());
           EXPECT_NEAR(s.second_moment[COMP_X].value, e * sy2[b] / w[b], 1e-12 * scale);
         } else {
@@ -559,9 +562,10 @@ TEST(Fields, MaxwellianWithCylindricalMeanFlow)
   // fluctuation temperatures in r, theta, z are T and the second moments
   // T + m U_k^2 / 2. The Cartesian x component sees the mean flow's
   // direction turn around the azimuth: v_x = U_r cos(theta) - U_theta
-  // sin(theta) + c_x averages to 0 over a bin and
-  // Tf_x = T2_x = T + m (U_r^2 + U_theta^2) / 4 (the study's T_x of an
-  // azimuthally averaged bin includes that, and so does T_iso = 2 T_x + T_z).
+  // sin(theta) + c_x averages to 0 over a bin and its second moment is
+  // T2_x = T + m (U_r^2 + U_theta^2) / 4 (the study's T_x of an azimuthally
+  // averaged bin includes that, and so does T2_iso = 2 T2_x + T2_z), while the
+  // fluctuation about the local mean flow is Tf_x = (Tf_r + Tf_theta) / 2 = T.
   // Statistics as above: z-scores of v_k and Tf_k, the rest within 5.5 errors.
   const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 4.0, 3});
   const MaxwellCase c{0.7, 0.4, -0.9, 1.3};
@@ -579,9 +583,9 @@ TEST(Fields, MaxwellianWithCylindricalMeanFlow)
       const double t2 = T + 0.5 * m * u[k] * u[k];
       EXPECT_NEAR(s.second_moment[k].value, t2, 5.5 * s.second_moment[k].error);
     }
-    z.add(T + ex, s.fluctuation[COMP_X]);
+    z.add(T, s.fluctuation[COMP_X]);
     EXPECT_NEAR(s.second_moment[COMP_X].value, T + ex, 5.5 * s.second_moment[COMP_X].error);
-    EXPECT_NEAR(s.fluctuation_iso.value, 3.0 * T + 2.0 * ex, 5.5 * s.fluctuation_iso.error);
+    EXPECT_NEAR(s.fluctuation_iso.value, 3.0 * T, 5.5 * s.fluctuation_iso.error);
     const double t2_iso = 3.0 * T + 2.0 * ex + 0.5 * m * c.uz * c.uz;
     EXPECT_NEAR(s.second_moment_iso.value, t2_iso, 5.5 * s.second_moment_iso.error);
   }
@@ -839,13 +843,14 @@ TEST(Fields, TemperatureProfileOverAHeightBand)
   // Grid 4 x 6 over z in [0, 6]; band [2, 4] holds the bins with centres 2.5
   // and 3.5. Grains in the band: Maxwellian with T(ir) = 0.2 (1 + ir) and a
   // mean v_z of +0.5 in the lower and -0.5 in the upper band bin; outside it
-  // T = 5, so a wrong band selection fails by far. The band's combined sums
-  // give:
-  //   T2_z = sum_b W_b T2_b / sum_b W_b (W_b the bins' grain weight),
-  //   Tf_z = T2_z - (m / 2) (sum_b W_b v_b / sum_b W_b)^2 (one mass),
-  // checked exactly against statistics(); statistically Tf_x = T(ir),
-  // Tf_z = T2_z = T(ir) + m 0.5^2 / 2 (the two bins' opposite means count as
-  // fluctuation of the band), within 5 block errors. A band without bins is NaN.
+  // T = 5, so a wrong band selection fails by far. The profile is the mean of
+  // the band bins' own temperatures weighted by their grain weights W_b,
+  //   T_k = sum_b W_b T_k,b / sum_b W_b,
+  // checked exactly against statistics() for T2_z and Tf_z; statistically
+  // Tf_x = Tf_z = T(ir) (each bin's fluctuation is about its own mean, so the
+  // opposite means of the two bins are not temperature) and
+  // T2_z = T(ir) + m 0.5^2 / 2, within 5 block errors. A band without bins
+  // is NaN.
   const CylindricalGrid grid(GridSpec{3.5, 7.5, 4, 0.0, 6.0, 6});
   const Region access{4.0, 7.0, 0.5, 5.5};
   FieldAccumulator acc(grid, false, 3);
@@ -869,23 +874,21 @@ TEST(Fields, TemperatureProfileOverAHeightBand)
   const auto tfx = annulus::temperature_profile(acc, COMP_X, true, 2.0, 4.0);
   ASSERT_EQ(t2z.size(), 4u);
   for (int ir = 0; ir < grid.nr(); ++ir) {
-    double w = 0.0, wt2 = 0.0, wv = 0.0;
+    double w = 0.0, wt2 = 0.0, wtf = 0.0;
     for (int iz : {2, 3}) {
       const BinStatistics &s = st[grid.bin(ir, iz)];
       w += s.weight_per_sample;
       wt2 += s.weight_per_sample * s.second_moment[COMP_Z].value;
-      wv += s.weight_per_sample * s.velocity[COMP_Z].value;
+      wtf += s.weight_per_sample * s.fluctuation[COMP_Z].value;
     }
     EXPECT_NEAR(t2z[ir].value, wt2 / w, 1e-12 * t2z[ir].value);
-    EXPECT_NEAR(tfz[ir].value, wt2 / w - 0.5 * kMass * (wv / w) * (wv / w), 1e-12 * tfz[ir].value);
+    EXPECT_NEAR(tfz[ir].value, wtf / w, 1e-12 * tfz[ir].value);
     const double t = 0.2 * (1 + ir), ez = 0.5 * kMass * 0.25;
     EXPECT_NEAR(tfx[ir].value, t, 5.0 * tfx[ir].error);
-    EXPECT_NEAR(tfz[ir].value, t + ez, 5.0 * tfz[ir].error);
+    EXPECT_NEAR(tfz[ir].value, t, 5.0 * tfz[ir].error);
     EXPECT_NEAR(t2z[ir].value, t + ez, 5.0 * t2z[ir].error);
-    // the band's fluctuation exceeds the mean of its bins' own fluctuations
-    const double own = 0.5 * (st[grid.bin(ir, 2)].fluctuation[COMP_Z].value +
-                              st[grid.bin(ir, 3)].fluctuation[COMP_Z].value);
-    EXPECT_GT(tfz[ir].value - own, 0.5 * ez);
+    // and not the fluctuation about the band's mean, which holds ez more
+    EXPECT_GT(t2z[ir].value - tfz[ir].value, 0.5 * ez);
   }
   for (const auto &f : annulus::temperature_profile(acc, COMP_Z, true, 2.6, 3.4)) {
     EXPECT_TRUE(std::isnan(f.value));

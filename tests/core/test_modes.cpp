@@ -17,6 +17,7 @@
 // component has variance (1/2 - (a s)^2 / 4) / N, s = sinc(m pi / ntheta).
 // Tolerances are 4 standard deviations of the statistic checked.
 #include "annulus_binning.h"
+#include "annulus_field_file.h"
 #include "annulus_modes.h"
 
 #include <gtest/gtest.h>
@@ -260,4 +261,46 @@ TEST(ModeAmplitude, RandomFloorMonteCarlo)
   EXPECT_EQ(random_mode_amplitude(n, 0, ntheta), 0.0);
   EXPECT_EQ(random_mode_amplitude(n, ntheta / 2 + 1, ntheta), 0.0);
   EXPECT_DOUBLE_EQ(random_mode_amplitude(100.0), std::sqrt(kPi / 100.0));
+}
+
+TEST(ModeAmplitude, FieldFileFloorsBracketCorrelatedSamples)
+{
+  // analyse_fields() reports per mode the random-placement floor of all
+  // samples' grains (independent samples) and of one sample's grains. S = 20
+  // samples of N = 500 uniform grains: when every sample holds fresh
+  // positions the amplitudes sit at the first floor; when the grains are
+  // frozen (the same positions in every sample) at the second, sqrt(S) = 4.5
+  // times higher. Pooled over modes 1..7 and 50 trials, the mean ratio of a
+  // Rayleigh amplitude to its floor has sd 0.523 / sqrt(350) = 0.028: 5 sd.
+  const int ntheta = 16, n = 500, samples = 20, trials = 50;
+  const annulus::CylindricalGrid grid = sector_grid(ntheta);
+  annulus::FieldAccumulator acc(grid, false, 5);
+  for (int s = 0; s < samples; ++s) acc.commit_sample(acc.empty_sums());
+  const annulus::FieldFileSettings settings;
+  std::mt19937_64 rng(9090);
+  double fresh = 0.0, frozen = 0.0;
+  int pooled = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> fresh_counts(ntheta, 0.0);
+    for (int s = 0; s < samples; ++s) {
+      const std::vector<double> c = random_grains(grid, n, Mode{1, 0.0, 0.0}, rng);
+      for (int k = 0; k < ntheta; ++k) fresh_counts[k] += c[k];
+    }
+    std::vector<double> frozen_counts = random_grains(grid, n, Mode{1, 0.0, 0.0}, rng);
+    for (double &c : frozen_counts) c *= samples;
+    const auto a = annulus::analyse_fields(acc, settings, fresh_counts);
+    const auto b = annulus::analyse_fields(acc, settings, frozen_counts);
+    ASSERT_EQ(a.mode_floor_independent.size(), static_cast<std::size_t>(ntheta / 2 + 1));
+    EXPECT_EQ(a.mode_floor_independent[0], 0.0);
+    for (int m = 1; m < ntheta / 2; ++m) {
+      EXPECT_NEAR(a.mode_floor_independent[m], random_mode_amplitude(n * samples, m, ntheta),
+                  1e-12);
+      EXPECT_NEAR(b.mode_floor_one_sample[m], random_mode_amplitude(n, m, ntheta), 1e-12);
+      fresh += a.mode_amplitudes[m] / a.mode_floor_independent[m];
+      frozen += b.mode_amplitudes[m] / b.mode_floor_one_sample[m];
+      ++pooled;
+    }
+  }
+  EXPECT_NEAR(fresh / pooled, 1.0, 5.0 * 0.523 / std::sqrt(pooled));
+  EXPECT_NEAR(frozen / pooled, 1.0, 5.0 * 0.523 / std::sqrt(pooled));
 }

@@ -583,3 +583,35 @@ TEST(Rolls, NoiseOnlyFalsePositiveRate)
   EXPECT_LE(false_at_5, trials / 200);
   EXPECT_GT(false_at_2, trials / 5);
 }
+
+TEST(Rolls, UnreliableBinsNeitherMakeNorHideACell)
+{
+  // A clear clockwise roll plus, in three bins of the top row near the inner
+  // wall, a strong steady down- and up-flow such as a handful of grains can
+  // leave in sparse bins (constant over the blocks, so its block error is
+  // small). Seen everywhere it makes a significant negative cell nearer the
+  // inner wall than the positive one: a false double roll. With those bins
+  // marked unusable (fix annulus/ave passes the bins' reliability) the roll
+  // is clockwise again, with the strength of the roll alone.
+  const CylindricalGrid grid = make_grid();
+  const SeparableFlow flow = single_roll(100.0);
+  std::vector<double> jz = flow.jz(grid);
+  const int top = grid.nz() - 1;
+  std::vector<bool> usable(grid.nbins(), true);
+  const double r3 = grid.r_centre(3), r5 = grid.r_centre(5);
+  jz[grid.bin(3, top)] -= 400.0;
+  jz[grid.bin(5, top)] += 400.0 * r3 / r5;    // the same flux back up
+  for (int ir = 3; ir <= 5; ++ir) usable[grid.bin(ir, top)] = false;
+  std::mt19937_64 rng(31);
+  const auto blocks = noisy_blocks(jz, kBlocks, 0.1 * kSigma, rng);
+  const StreamFunction sf = stream_function(grid, blocks);
+  const std::vector<double> mean = block_mean(blocks);
+  const RollClassification all = classify_rolls(grid, sf, mean);
+  EXPECT_EQ(all.roll_class, RollClass::Double);
+  EXPECT_DOUBLE_EQ(all.negative.z, grid.z_centre(top));
+  const RollClassification masked = classify_rolls(grid, sf, mean, 5.0, usable);
+  EXPECT_EQ(masked.roll_class, RollClass::Clockwise);
+  EXPECT_NEAR(masked.strength, flow.psi_max(grid), 5.0 * masked.strength_error);
+  EXPECT_THROW(classify_rolls(grid, sf, mean, 5.0, std::vector<bool>(3, true)),
+               std::invalid_argument);
+}
