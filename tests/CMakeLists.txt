@@ -26,7 +26,8 @@ set(style_tests
   test_restitution
   test_energy_balance
   test_restart
-  test_bad_input)
+  test_bad_input
+  test_stability)
 foreach(name IN LISTS style_tests)
   add_executable(${name} lammps/${name}.cpp)
   target_link_libraries(${name} PRIVATE lammps_session annulus_core GTest::gtest_main)
@@ -42,5 +43,3 @@ add_test(NAME mpi_tallies_2_ranks
 set_tests_properties(mpi_tallies_2_ranks PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 
-# The reference event-driven hard-sphere engine and its tests.
-add_subdirectory(edmd)

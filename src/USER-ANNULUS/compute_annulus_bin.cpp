@@ -235,10 +235,19 @@ void ComputeAnnulusBin::local_grains(std::vector<annulus::Grain> &grains) const
 {
   grains.clear();
   double **x = atom->x, **v = atom->v;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit)
-      grains.push_back(
-          {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], atom->rmass[i], atom->radius[i]});
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const annulus::Grain g{x[i][0], x[i][1], x[i][2],        v[i][0],
+                           v[i][1], v[i][2], atom->rmass[i], atom->radius[i]};
+    // One NaN would poison every average it enters; stop before it does.
+    if (!(std::isfinite(g.x) && std::isfinite(g.y) && std::isfinite(g.z) && std::isfinite(g.vx) &&
+          std::isfinite(g.vy) && std::isfinite(g.vz)))
+      error->one(FLERR,
+                 "Compute annulus/bin: atom {} has a non-finite position ({}, {}, {}) or "
+                 "velocity ({}, {}, {}) on step {}",
+                 atom->tag[i], g.x, g.y, g.z, g.vx, g.vy, g.vz, update->ntimestep);
+    grains.push_back(g);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -348,6 +348,7 @@ void FixAnnulusBoundary::init()
 
 void FixAnnulusBoundary::setup(int vflag)
 {
+  for (auto &s : surfaces) s.overlap_warned = false;
   if (utils::strmatch(update->integrate_style, "^verlet")) {
     post_force(vflag);
   } else {
@@ -402,9 +403,19 @@ const std::vector<int> &FixAnnulusBoundary::contact_candidates()
 
   const double margin = bounded ? neighbor->skin : 0.0;
   const int *mask = atom->mask;
+  double **x = atom->x, **v = atom->v;
   candidates.clear();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    // A NaN position defeats every geometric test (and LAMMPS's neighbor
+    // check, so that it stays put): stop here rather than let it spread.
+    if (!(std::isfinite(x[i][0]) && std::isfinite(x[i][1]) && std::isfinite(x[i][2]) &&
+          std::isfinite(v[i][0]) && std::isfinite(v[i][1]) && std::isfinite(v[i][2])))
+      error->one(FLERR,
+                 "Fix {}: atom {} has a non-finite position ({}, {}, {}) or velocity "
+                 "({}, {}, {}) on step {}",
+                 style, atom->tag[i], x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2],
+                 update->ntimestep);
     // Atoms that touched a surface on the last step stay: their contact's
     // end is settled this step.
     bool touched = false;
@@ -523,7 +534,16 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
   if (!update->setupflag) memory[memory_slot] = (damping != 0.0) ? damping : 1.0e-300;
 
   surface.contacts += 1.0;
-  surface.max_overlap = std::max(surface.max_overlap, m->delta / (2.0 * radius));
+  const double overlap = m->delta / (2.0 * radius);
+  surface.max_overlap = std::max(surface.max_overlap, overlap);
+  if (overlap > kOverlapWarning && !surface.overlap_warned) {
+    surface.overlap_warned = true;
+    error->warning(FLERR,
+                   "Fix {}: atom {} overlaps the {} by {:.3g} of its diameter on step {} "
+                   "(warned above {:.3g}, once per run): the contact is too soft, the grain "
+                   "started inside the surface, or the timestep is too large",
+                   style, atom->tag[i], surface.name, overlap, update->ntimestep, kOverlapWarning);
+  }
   surface.stored += m->Fnormal * m->delta / (force_exponent + 1.0);
   if (!update->setupflag) {
     surface.work += dt * MathExtra::dot3(force, vwall);

@@ -64,12 +64,19 @@ class FixAnnulusBoundary : public Fix {
     Granular_NS::GranularModel *model = nullptr;
     double **history = nullptr;
     // tallies: cumulative ones are per rank, summed on output
-    double work = 0.0;           // done by the surface on the grains
-    double dissipated = 0.0;     // by the non-conservative contact forces
-    double stored = 0.0;         // elastic energy in current contacts
-    double max_overlap = 0.0;    // largest overlap / grain diameter this step
-    double contacts = 0.0;       // grains in contact this step
+    double work = 0.0;              // done by the surface on the grains
+    double dissipated = 0.0;        // by the non-conservative contact forces
+    double stored = 0.0;            // elastic energy in current contacts
+    double max_overlap = 0.0;       // largest overlap / grain diameter this step
+    double contacts = 0.0;          // grains in contact this step
+    bool overlap_warned = false;    // this rank warned of a deep overlap in this run
   };
+
+  // Overlap (/ grain diameter) above which a contact is warned of, once per
+  // run and surface: soft-sphere results then depart from the hard-sphere
+  // limit by more than a few percent (the contact lasts a sizeable part of
+  // the flight between collisions).
+  static constexpr double kOverlapWarning = 0.05;
 
   // Adds a surface whose model is the fix's granular model with this
   // stiffness and restitution (the normal model's first two coefficients).
