@@ -43,3 +43,5 @@ add_test(NAME mpi_tallies_2_ranks
 set_tests_properties(mpi_tallies_2_ranks PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 
+# The reference event-driven hard-sphere engine and its tests.
+add_subdirectory(edmd)

@@ -247,6 +247,15 @@ std::vector<std::vector<double>> FieldAccumulator::block_number_flux(Component c
   return out;
 }
 
+void add_sector_counts(const CylindricalGrid &grid, const std::vector<Grain> &grains,
+                       std::vector<double> &counts)
+{
+  if (counts.size() != static_cast<std::size_t>(grid.ntheta()))
+    throw std::invalid_argument("sector counts do not match the grid's sectors");
+  for (const Grain &g : grains)
+    if (grid.locate(g.x, g.y, g.z) >= 0) counts[grid.sector(g.x, g.y)] += 1.0;
+}
+
 std::vector<BinField> packing_fraction_profile(const FieldAccumulator &acc)
 {
   const CylindricalGrid &grid = acc.grid();

@@ -126,6 +126,12 @@ class FieldAccumulator {
   std::vector<std::vector<double>> blocks_;    // sums of each complete block
 };
 
+// Adds to counts[k] the grains whose centre lies inside the grid in azimuthal
+// sector k (counts has grid.ntheta() entries): the density whose azimuthal
+// modes analyse_fields() reports (always centre counting).
+void add_sector_counts(const CylindricalGrid &grid, const std::vector<Grain> &grains,
+                       std::vector<double> &counts);
+
 // 1D reductions of the time-averaged fields.
 // eta(z): packing fraction of each height slab over the whole cross-section
 // (volume-weighted mean of the bins' eta), with its error.

@@ -252,15 +252,6 @@ void ComputeAnnulusBin::local_grains(std::vector<annulus::Grain> &grains) const
 
 /* ---------------------------------------------------------------------- */
 
-void ComputeAnnulusBin::add_sector_counts(const std::vector<annulus::Grain> &grains,
-                                          std::vector<double> &counts) const
-{
-  for (const auto &g : grains)
-    if (grid.locate(g.x, g.y, g.z) >= 0) counts[grid.sector(g.x, g.y)] += 1.0;
-}
-
-/* ---------------------------------------------------------------------- */
-
 void ComputeAnnulusBin::compute_array()
 {
   invoked_array = update->ntimestep;

@@ -41,9 +41,6 @@ class ComputeAnnulusBin : public Compute {
   void local_grains(std::vector<annulus::Grain> &grains) const;
   // The fix annulus/wall the radii come from, or nullptr.
   class FixAnnulusWall *wall_fix() const;
-  // Per-sector grain counts of this rank (size ntheta), added to `counts`.
-  void add_sector_counts(const std::vector<annulus::Grain> &grains,
-                         std::vector<double> &counts) const;
 
  private:
   std::string wall_id;

@@ -203,7 +203,7 @@ void FixAnnulusAve::sample()
   accumulator->commit_sample(total);
   if (!sector_counts.empty()) {
     std::vector<double> local(sector_counts.size(), 0.0), all(sector_counts.size());
-    bins->add_sector_counts(grains, local);
+    annulus::add_sector_counts(accumulator->grid(), grains, local);
     MPI_Allreduce(local.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM,
                   world);
     for (size_t k = 0; k < all.size(); k++) sector_counts[k] += all[k];

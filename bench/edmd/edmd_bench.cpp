@@ -1,0 +1,175 @@
+// Throughput of the reference event-driven engine (tests/edmd/engine) on the
+// bulk benchmark and the annulus scenes; see README.md for the figures.
+//
+//   edmd_bench [--quick] [--robust]
+//     --quick   fewer events per measurement (a smoke run)
+//     --robust  also the 1e7-event run of the dissipative four-layer bed
+#include "edmd_engine.h"
+#include "edmd_placement.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+
+using namespace annulus;
+using namespace annulus::edmd;
+
+namespace {
+
+constexpr double kSigma = 0.005, kInf = std::numeric_limits<double>::infinity();
+
+struct Measurement {
+  std::uint64_t events = 0;
+  double wall = 0.0, simulated = 0.0;
+};
+
+Measurement time_events(Engine &engine, std::uint64_t events)
+{
+  const std::uint64_t e0 = engine.tallies().events;
+  const double t0 = engine.time();
+  const auto start = std::chrono::steady_clock::now();
+  engine.run_until(kInf, events);
+  Measurement m;
+  m.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.events = engine.tallies().events - e0;
+  m.simulated = engine.time() - t0;
+  return m;
+}
+
+void print(const char *name, std::size_t n, const Measurement &m)
+{
+  std::printf("%-26s N=%6zu  %9.3g events/s  %8.1f ns/event  %9.3g events/sim-s  %8.3g s/sim-s\n",
+              name, n, m.events / m.wall, 1e9 * m.wall / m.events, m.events / m.simulated,
+              m.wall / m.simulated);
+  std::fflush(stdout);
+}
+
+EngineConfig annulus_scene(double amplitude, double e_inner, double e_outer)
+{
+  EngineConfig c;
+  c.diameter = kSigma;
+  c.mass = 1.874e-4;
+  c.gravity = 9.81;
+  c.inner_radius = 3.5 * kSigma;
+  c.outer_radius = 14.5 * kSigma;
+  c.drive = BaseDrive(DriveShape::Sawtooth, amplitude, 50.0);
+  c.e_grain = c.e_base = 0.91;
+  c.e_inner = e_inner;
+  c.e_outer = e_outer;
+  c.tc = -1.0;
+  return c;
+}
+
+// Placed on a loose lattice, then settled for `settle` simulated seconds
+// (untimed) before the measurement; the event mix is of the measurement.
+Measurement run_scene(const char *name, const EngineConfig &c, std::size_t n, double settle,
+                      std::uint64_t events)
+{
+  Engine engine(c, lattice_in_annulus(c, n, 0.1, 42));
+  engine.run_until(settle);
+  const Tallies a = engine.tallies();
+  const Measurement m = time_events(engine, events);
+  print(name, n, m);
+  const Tallies &b = engine.tallies();
+  const double per = 1.0 / double(b.events - a.events);
+  const std::uint64_t collisions = b.grain_collisions + b.base_collisions + b.inner_collisions +
+                                   b.outer_collisions - a.grain_collisions - a.base_collisions -
+                                   a.inner_collisions - a.outer_collisions;
+  std::printf("%26s   per event: grain %.2f base %.3f walls %.3f crossings %.2f; tc-elastic "
+              "%.1f%% of collisions; max overlap %.1e sigma\n",
+              "", per * double(b.grain_collisions - a.grain_collisions),
+              per * double(b.base_collisions - a.base_collisions),
+              per * double(b.inner_collisions + b.outer_collisions - a.inner_collisions -
+                           a.outer_collisions),
+              per * double(b.cell_crossings - a.cell_crossings),
+              100.0 * double(b.tc_elastic - a.tc_elastic) / double(collisions),
+              engine.max_overlap_seen());
+  return m;
+}
+
+}    // namespace
+
+int main(int argc, char **argv)
+{
+  bool quick = false, robust = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0)
+      quick = true;
+    else if (std::strcmp(argv[i], "--robust") == 0)
+      robust = true;
+    else {
+      std::fprintf(stderr, "usage: %s [--quick] [--robust]\n", argv[0]);
+      return 2;
+    }
+  }
+  const std::uint64_t events = quick ? 200000 : 2000000;
+
+  // (a) Bulk: elastic spheres, periodic box, N = 2916 (FCC 9^3 x 4),
+  // n sigma^3 = 0.5, T = 1; melted for 2e5 events before timing.
+  {
+    EngineConfig c;
+    c.domain = Domain::PeriodicBox;
+    c.diameter = 1.0;
+    c.mass = 1.0;
+    c.gravity = 0.0;
+    c.e_grain = 1.0;
+    c.tc = 0.0;
+    Engine engine(c, fcc_in_box(c, 9, 0.5, 1.0, 1));
+    engine.run_until(kInf, 200000);
+    print("bulk n=0.5 elastic", engine.size(), time_events(engine, events));
+  }
+
+  // (b) The annulus scenes (sigma 5 mm, R_i = 3.5 sigma, R_o = 14.5 sigma).
+  const double settle = quick ? 0.1 : 0.2;
+  run_scene("four layers (0.2/0.6)", annulus_scene(0.302 * kSigma, 0.2, 0.6), 2644, settle, events);
+  run_scene("monolayer (0.79/0.79)", annulus_scene(1.12e-3, 0.79, 0.79), 661, settle, events);
+
+  // Cost per event against N, two ways: (1) four-layer beds in annuli of
+  // growing area (R_i = 3.5 sigma, R_o chosen for N / 661 times the
+  // reference area / 4), the same bed at every N; (2) beds N / 661 layers
+  // deep in the reference annulus, denser and more collisional with depth.
+  const std::size_t sizes[] = {661, 2644, 10576, 26440};
+  std::printf("\ncost per event vs N, four-layer beds in wider annuli:\n");
+  double first = 0.0;
+  for (std::size_t n : sizes) {
+    EngineConfig c = annulus_scene(0.302 * kSigma, 0.2, 0.6);
+    const double ri = 3.5, ro = 14.5, area = (ro * ro - ri * ri) * n / 2644.0;
+    c.outer_radius = std::sqrt(ri * ri + area) * kSigma;
+    const Measurement m = run_scene("4 layers, wider annulus", c, n, settle, events);
+    const double cost = m.wall / m.events;
+    if (first == 0.0) first = cost;
+    std::printf("%26s   R_o = %.1f sigma; cost relative to N=661: %.2f\n", "",
+                c.outer_radius / kSigma, cost / first);
+  }
+  std::printf("\ncost per event vs N, deeper beds (N / 661 layers) in the reference annulus:\n");
+  first = 0.0;
+  for (std::size_t n : sizes) {
+    const Measurement m =
+        run_scene("deep bed", annulus_scene(0.302 * kSigma, 0.2, 0.6), n, settle, events);
+    const double cost = m.wall / m.events;
+    if (first == 0.0) first = cost;
+    std::printf("%26s   cost relative to N=661: %.2f\n", "", cost / first);
+  }
+
+  if (robust) {
+    // The dissipative bed of the robustness test, 1e7 events in 1e6 chunks.
+    std::printf("\nfour layers, e_iw = e_ow = 0.2, 1e7 events:\n");
+    const EngineConfig c = annulus_scene(0.302 * kSigma, 0.2, 0.2);
+    Engine engine(c, lattice_in_annulus(c, 2644, 0.1, 7));
+    engine.run_until(0.2);
+    double least = kInf, wall = 0.0;
+    for (int chunk = 0; chunk < 10; ++chunk) {
+      const Measurement m = time_events(engine, 1000000);
+      least = std::min(least, m.simulated);
+      wall += m.wall;
+    }
+    std::printf("  simulated time per 1e6 events: at least %.3g s; %.3g events/s; max overlap "
+                "%.2g sigma; t = %.3g s\n",
+                least, 1e7 / wall, engine.max_overlap_seen(), engine.time());
+  }
+  return 0;
+}

@@ -1,0 +1,105 @@
+#include "program.h"
+
+#include "lammps_input.h"
+#include "run.h"
+#include "scene.h"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace annulus::edmd::app {
+
+int run_program(int argc, const char *const argv[], std::ostream &out, std::ostream &err,
+                bool terminal)
+{
+  CLI::App app{"annulus-edmd: event-driven hard spheres in a vibrated annulus (reference engine)",
+               "annulus-edmd"};
+  std::string scene_path, seed, output_dir;
+  std::vector<std::string> assignments;
+  RunOptions options;
+  bool quiet = false;
+  app.add_option("scene", scene_path, "scene file (YAML, docs/annulus_edmd.rst)")->required();
+  app.add_option("-s,--set", assignments,
+                 "override a scene key, KEY=VALUE with a dotted KEY and a YAML VALUE, "
+                 "e.g. --set restitution.outer=0.6 --set 'domain.inner_radius={sigma: 3.5}'")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);    // one KEY=VALUE per --set: a scene after it stays the scene
+  app.add_option("--seed", seed, "random seed (same as --set seed=N)")->type_name("N");
+  app.add_option("-o,--output-dir", output_dir,
+                 "directory of the output files (same as --set output.directory=DIR)")
+      ->type_name("DIR");
+  app.add_option("--restart", options.restart,
+                 "continue from a snapshot file written by an earlier run of the scene")
+      ->type_name("SNAPSHOT");
+  app.add_flag("-q,--quiet", quiet, "no log lines on stdout and no progress line");
+  app.add_flag("--check", options.check_only,
+               "check the scene and build its initial state, then stop without running");
+  std::string lammps_input, law = "hooke";
+  SoftSphereModel soft;
+  app.add_option("--lammps-input", lammps_input,
+                 "write the soft-sphere LAMMPS input of the scene to FILE and stop: it starts "
+                 "from the scene's equilibrated data file at the end of equilibration and "
+                 "writes its fields to fields.txt beside FILE")
+      ->type_name("FILE");
+  app.add_option("--law", law, "contact law of the LAMMPS input: hooke or hertz")
+      ->check(CLI::IsMember({"hooke", "hertz"}));
+  app.add_option("--contact-time", soft.contact_time,
+                 "grain-grain contact time of the LAMMPS input (s)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--steps-per-contact", soft.steps_per_contact,
+                 "timesteps per contact of the LAMMPS input")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--impact-speed", soft.impact_speed,
+                 "hertz: impact speed at which the contact time holds (m/s)")
+      ->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp &) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::ParseError &e) {
+    err << "annulus-edmd: error: " << e.what() << " (see annulus-edmd --help)\n";
+    return 2;
+  }
+  try {
+    std::vector<Override> overrides;
+    for (const auto &a : assignments) overrides.push_back(parse_override(a));
+    // The dedicated options win over --set.
+    if (app.count("--seed")) overrides.push_back({"seed", seed, "--seed " + seed});
+    if (app.count("--output-dir"))
+      overrides.push_back({"output.directory", output_dir, "--output-dir " + output_dir});
+    const Scene scene = load_scene(scene_path, overrides);
+    if (!lammps_input.empty()) {
+      if (scene.output.equilibrated_data_file.empty())
+        throw InputError(scene.path +
+                         ": --lammps-input needs output.equilibrated_data_file, the state the "
+                         "LAMMPS run starts from");
+      soft.law = law == "hertz" ? NormalLaw::Hertz : NormalLaw::Hooke;
+      const std::filesystem::path input(lammps_input);
+      const std::string fields = (input.parent_path() / "fields.txt").string();
+      const std::string text = soft_sphere_input(
+          scene, soft, std::filesystem::absolute(scene.output.equilibrated_data_file).string(),
+          scene.run.equilibration, fields);
+      std::ofstream file(lammps_input);
+      file << text;
+      file.close();
+      if (!file) throw std::runtime_error("cannot write the LAMMPS input " + lammps_input);
+      return 0;
+    }
+    options.echo = !quiet;
+    options.progress = !quiet && terminal;
+    run_scene(scene, options, out, err);
+    return 0;
+  } catch (const std::exception &e) {
+    err << "annulus-edmd: error: " << e.what() << '\n';
+  } catch (...) {
+    err << "annulus-edmd: error: unknown exception\n";
+  }
+  return 1;
+}
+
+}    // namespace annulus::edmd::app

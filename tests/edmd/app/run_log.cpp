@@ -1,0 +1,65 @@
+#include "run_log.h"
+
+#include <cinttypes>
+#include <cstdio>
+#include <stdexcept>
+
+namespace annulus::edmd::app {
+
+RunLog::RunLog(const std::string &path, std::ostream *echo) : echo_(echo)
+{
+  if (path.empty()) return;
+  file_.open(path);
+  if (!file_) throw std::runtime_error(path + ": cannot write the log file");
+}
+
+const char *RunLog::column_names()
+{
+  return "time[s] events events_per_s[1/s] E_kin[J] E_pot[J] W_base[J] D_grain[J] D_base[J] "
+         "D_inner[J] D_outer[J] D_lid[J] collisions_per_grain tc_elastic_fraction";
+}
+
+void RunLog::line(const std::string &text)
+{
+  if (file_.is_open()) file_ << text << '\n' << std::flush;
+  if (echo_) *echo_ << text << '\n' << std::flush;
+}
+
+void RunLog::comment(const std::string &text)
+{
+  line("# " + text);
+}
+
+void RunLog::columns()
+{
+  line(column_names());
+}
+
+void RunLog::row(const Engine &engine)
+{
+  const Tallies &t = engine.tallies();
+  const auto now = std::chrono::steady_clock::now();
+  double rate = 0.0;
+  if (have_last_) {
+    const double seconds = std::chrono::duration<double>(now - last_wall_).count();
+    if (seconds > 0.0) rate = static_cast<double>(t.events - last_events_) / seconds;
+  }
+  last_wall_ = now;
+  last_events_ = t.events;
+  have_last_ = true;
+  const std::uint64_t collisions = t.grain_collisions + t.base_collisions + t.inner_collisions +
+                                   t.outer_collisions + t.lid_collisions;
+  // A grain-grain collision counts for both grains.
+  const double per_grain =
+      engine.size() ? static_cast<double>(collisions + t.grain_collisions) / engine.size() : 0.0;
+  const double tc_fraction = collisions ? static_cast<double>(t.tc_elastic) / collisions : 0.0;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "%.9g %" PRIu64 " %.4g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.6g %.6g",
+                engine.time(), t.events, rate, engine.kinetic_energy(), engine.potential_energy(),
+                t.work_base, t.dissipated_grain, t.dissipated_base, t.dissipated_inner,
+                t.dissipated_outer, t.dissipated_lid, per_grain, tc_fraction);
+  line(text);
+}
+
+}    // namespace annulus::edmd::app

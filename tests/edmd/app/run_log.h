@@ -1,0 +1,43 @@
+// The thermo-like log of a run: '#' lines describing the run, one line of
+// column names with their units, then one row per log interval:
+//   time[s] events events_per_s[1/s] E_kin[J] E_pot[J] W_base[J]
+//   D_grain[J] D_base[J] D_inner[J] D_outer[J] D_lid[J]
+//   collisions_per_grain tc_elastic_fraction
+// Energies and event counts are the engine's running tallies since t = 0
+// (they continue across a restart); events_per_s is the rate of the wall
+// clock since the previous row.
+#ifndef ANNULUS_EDMD_APP_RUN_LOG_H
+#define ANNULUS_EDMD_APP_RUN_LOG_H
+
+#include "edmd_engine.h"
+
+#include <chrono>
+#include <fstream>
+#include <ostream>
+#include <string>
+
+namespace annulus::edmd::app {
+
+class RunLog {
+ public:
+  // path empty: no file; echo: also write the lines to it (may be null).
+  RunLog(const std::string &path, std::ostream *echo);
+  void comment(const std::string &text);    // a '#' line
+  void columns();
+  void row(const Engine &engine);
+
+  static const char *column_names();
+
+ private:
+  void line(const std::string &text);
+
+  std::ofstream file_;
+  std::ostream *echo_;
+  std::chrono::steady_clock::time_point last_wall_;
+  std::uint64_t last_events_ = 0;
+  bool have_last_ = false;
+};
+
+}    // namespace annulus::edmd::app
+
+#endif

@@ -1,0 +1,595 @@
+#include "scene.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <sstream>
+
+namespace annulus::edmd::app {
+
+namespace {
+
+  // Random placement cannot reach dense packings (random sequential addition
+  // of spheres jams near 0.38); above this the scene is rejected up front.
+  constexpr double kMaxPlacementPackingFraction = 0.3;
+  constexpr double kMaxBins = 1.0e7;
+
+  // Where the scene's values come from: the file, patched by --set options.
+  struct Source {
+    std::string file;
+    std::vector<Override> overrides;
+
+    // "<file>:<line>" of a node, or the --set option that wrote it (or a
+    // mapping above it).
+    std::string where(const std::string &path, const YAML::Node &node) const
+    {
+      for (auto it = overrides.rbegin(); it != overrides.rend(); ++it)
+        if (path == it->key || path.rfind(it->key + ".", 0) == 0) return it->option;
+      if (node.IsDefined() && node.Mark().line >= 0)
+        return file + ":" + std::to_string(node.Mark().line + 1);
+      return file;
+    }
+  };
+
+  std::string describe(const YAML::Node &node)
+  {
+    if (!node.IsDefined() || node.IsNull()) return "nothing";
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    YAML::Emitter flow;
+    flow << YAML::Flow << node;
+    return flow.c_str();
+  }
+
+  bool is_none(const YAML::Node &node)
+  {
+    return node.IsNull() || (node.IsScalar() && node.Scalar() == "none");
+  }
+
+  // The units a quantity may be given in besides SI: {sigma: x} for lengths,
+  // {periods: x} (drive periods) for times, {sqrt_g_sigma: x} for speeds.
+  enum class Kind { Plain, Length, Time, Speed };
+
+  struct Scales {
+    double sigma = 0.0;     // grain diameter, once known
+    double period = 0.0;    // drive period, 0 without a drive
+    double gravity = 0.0;
+  };
+
+  // One mapping of the scene, read key by key with its dotted path.
+  class Section {
+   public:
+    Section(const Source &source, const Scales &scales, YAML::Node node, std::string path) :
+        source_(source), scales_(scales), node_(std::move(node)), path_(std::move(path))
+    {
+      if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
+        throw InputError(source_.where(path_, node_) + ": " +
+                         (path_.empty() ? "the scene" : path_) +
+                         " must be a mapping of keys to values (got " + describe(node_) + ")");
+    }
+
+    std::string key_path(const std::string &key) const
+    {
+      return path_.empty() ? key : path_ + "." + key;
+    }
+    bool present() const { return node_.IsDefined() && !node_.IsNull(); }
+    bool has(const std::string &key) const { return present() && node(key).IsDefined(); }
+    YAML::Node node(const std::string &key) const
+    {
+      const YAML::Node &self = node_;
+      return present() ? self[key] : YAML::Node(YAML::NodeType::Undefined);
+    }
+    Section section(const std::string &key) const
+    {
+      return Section(source_, scales_, node(key), key_path(key));
+    }
+
+    [[noreturn]] void fail(const std::string &key, const std::string &what) const
+    {
+      const YAML::Node value = node(key);
+      throw InputError(source_.where(key_path(key), value) + ": " + key_path(key) + " " + what +
+                       " (got " + describe(value) + ")");
+    }
+    [[noreturn]] void fail_missing(const std::string &key, const std::string &why = "") const
+    {
+      throw InputError(source_.where(key_path(key), node_) + ": missing key " + key_path(key) +
+                       (why.empty() ? "" : " (" + why + ")"));
+    }
+    [[noreturn]] void fail_forbidden(const std::string &key, const std::string &why) const
+    {
+      fail(key, "is not allowed " + why);
+    }
+
+    void allow_only(std::initializer_list<const char *> known) const
+    {
+      if (!present()) return;
+      for (const auto &entry : node_) {
+        const std::string key = entry.first.Scalar();
+        if (std::none_of(known.begin(), known.end(), [&](const char *k) { return key == k; })) {
+          std::string list;
+          for (const char *k : known) list += std::string(list.empty() ? "" : ", ") + k;
+          const std::string path = key_path(key);
+          throw InputError(source_.where(path, entry.first) + ": unknown key " + path +
+                           " (known keys" + (path_.empty() ? "" : " of " + path_) + ": " + list +
+                           ")");
+        }
+      }
+    }
+
+    double number(const std::string &key, Kind kind = Kind::Plain) const
+    {
+      if (!has(key)) fail_missing(key);
+      const YAML::Node value = node(key);
+      double scale = 1.0, x = 0.0;
+      YAML::Node plain = value;
+      if (value.IsMap() && kind != Kind::Plain) {
+        if (value.size() != 1) fail(key, "needs one unit key: " + unit_help(kind));
+        const std::string unit = value.begin()->first.Scalar();
+        plain.reset(value.begin()->second);    // rebinds; operator= would overwrite the scene
+        scale = unit_scale(key, kind, unit);
+      }
+      if (!plain.IsScalar() || !YAML::convert<double>::decode(plain, x))
+        fail(key, "must be a number" + (kind == Kind::Plain ? "" : " or " + unit_help(kind)));
+      if (!std::isfinite(x)) fail(key, "must be a finite number");
+      return x * scale;
+    }
+    double number(const std::string &key, Kind kind, double fallback) const
+    {
+      return has(key) ? number(key, kind) : fallback;
+    }
+    double positive(const std::string &key, Kind kind = Kind::Plain) const
+    {
+      const double x = number(key, kind);
+      if (x <= 0.0) fail(key, "must be > 0");
+      return x;
+    }
+    double positive(const std::string &key, Kind kind, double fallback) const
+    {
+      return has(key) ? positive(key, kind) : fallback;
+    }
+    double non_negative(const std::string &key, Kind kind, double fallback) const
+    {
+      const double x = number(key, kind, fallback);
+      if (x < 0.0) fail(key, "must be >= 0");
+      return x;
+    }
+    long long integer(const std::string &key, long long lo, long long hi, long long fallback) const
+    {
+      if (!has(key)) return fallback;
+      long long x = 0;
+      if (!node(key).IsScalar() || !YAML::convert<long long>::decode(node(key), x))
+        fail(key, "must be a whole number");
+      if (x < lo || x > hi)
+        fail(key, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
+      return x;
+    }
+    bool boolean(const std::string &key, bool fallback) const
+    {
+      if (!has(key)) return fallback;
+      bool x = false;
+      if (!node(key).IsScalar() || !YAML::convert<bool>::decode(node(key), x))
+        fail(key, "must be true or false (yes/no)");
+      return x;
+    }
+    std::string word(const std::string &key, const std::string &fallback) const
+    {
+      if (!has(key)) return fallback;
+      if (!node(key).IsScalar() || node(key).Scalar().empty()) fail(key, "must be a word");
+      return node(key).Scalar();
+    }
+    // A pair [a, b] of quantities, a < b.
+    std::pair<double, double> range(const std::string &key, Kind kind,
+                                    std::pair<double, double> fallback) const
+    {
+      if (!has(key)) return fallback;
+      const YAML::Node value = node(key);
+      if (!value.IsSequence() || value.size() != 2) fail(key, "must be a pair [from, to]");
+      YAML::Node pair;
+      pair["from"] = value[0];
+      pair["to"] = value[1];
+      const Section items(source_, scales_, pair, key_path(key));
+      const std::pair<double, double> r = {items.number("from", kind), items.number("to", kind)};
+      if (r.second <= r.first) fail(key, "needs from < to");
+      return r;
+    }
+
+   private:
+    static std::string unit_help(Kind kind)
+    {
+      switch (kind) {
+      case Kind::Length:
+        return "{sigma: x} (grain diameters)";
+      case Kind::Time:
+        return "{periods: x} (drive periods)";
+      case Kind::Speed:
+        return "{sqrt_g_sigma: x}";
+      default:
+        return "";
+      }
+    }
+    double unit_scale(const std::string &key, Kind kind, const std::string &unit) const
+    {
+      if (kind == Kind::Length && unit == "sigma") return scales_.sigma;
+      if (kind == Kind::Time && unit == "periods") {
+        if (scales_.period <= 0.0) fail(key, "in periods needs a drive with amplitude > 0");
+        return scales_.period;
+      }
+      if (kind == Kind::Speed && unit == "sqrt_g_sigma") {
+        if (scales_.gravity <= 0.0) fail(key, "in sqrt_g_sigma needs gravity > 0");
+        return std::sqrt(scales_.gravity * scales_.sigma);
+      }
+      fail(key, "has an unknown unit '" + unit + "'; use a number (SI) or " + unit_help(kind));
+    }
+
+    const Source &source_;
+    const Scales &scales_;
+    YAML::Node node_;
+    std::string path_;
+  };
+
+  // Writes --set KEY=VALUE into the document, creating missing mappings.
+  void apply_override(YAML::Node &root, const Override &o)
+  {
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception &e) {
+      throw InputError(o.option + ": the value is not valid YAML (" + e.msg + ")");
+    }
+    std::stringstream parts(o.key);
+    std::vector<std::string> keys;
+    for (std::string part; std::getline(parts, part, '.');) {
+      if (part.empty()) throw InputError(o.option + ": the key has an empty part");
+      keys.push_back(part);
+    }
+    YAML::Node parent;
+    parent.reset(root);
+    for (size_t i = 0; i + 1 < keys.size(); i++) {
+      YAML::Node child = parent[keys[i]];
+      if (child.IsDefined() && !child.IsNull() && !child.IsMap())
+        throw InputError(o.option + ": " + keys[i] + " is not a mapping in the scene");
+      if (!child.IsMap()) parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = parent[keys[i]];
+      parent.reset(next);
+    }
+    parent[keys.back()] = value;
+  }
+
+  std::string resolve(const std::string &directory, const std::string &name)
+  {
+    const std::filesystem::path p(name);
+    return p.is_absolute() ? name
+                           : (std::filesystem::path(directory) / p).lexically_normal().string();
+  }
+
+  void read_restitution(const Section &s, EngineConfig &c)
+  {
+    const bool annulus = c.domain == Domain::Annulus;
+    if (annulus)
+      s.allow_only({"grain", "base", "inner", "outer", "lid"});
+    else
+      s.allow_only({"grain"});
+    auto coefficient = [&](const char *key) {
+      const double e = s.number(key);
+      if (e < 0.0) s.fail(key, "must be >= 0 (values above 1 are accepted)");
+      return e;
+    };
+    c.e_grain = coefficient("grain");
+    if (!annulus) return;
+    c.e_base = coefficient("base");
+    c.e_inner = coefficient("inner");
+    c.e_outer = coefficient("outer");
+    c.e_lid = s.has("lid") ? coefficient("lid") : 1.0;
+  }
+
+  // Output file names: absent keys take their default, 'none' disables one.
+  std::string output_path(const Section &s, const std::string &key, const std::string &fallback,
+                          const std::string &directory)
+  {
+    std::string name = fallback;
+    if (s.has(key)) name = is_none(s.node(key)) ? "" : s.word(key, "");
+    return name.empty() ? "" : resolve(directory, name);
+  }
+
+}    // namespace
+
+Override parse_override(const std::string &assignment)
+{
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": needs KEY=VALUE, e.g. --set drive.amplitude=0.001");
+  return {assignment.substr(0, eq), assignment.substr(eq + 1), "--set " + assignment};
+}
+
+std::string format_number(double x)
+{
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+double base_top(const EngineConfig &config)
+{
+  return config.drive.mean_height() + (config.flat_base ? 0.0 : config.drive.amplitude());
+}
+
+double base_bottom(const EngineConfig &config)
+{
+  return config.drive.mean_height() - (config.flat_base ? 0.0 : config.drive.amplitude());
+}
+
+double Scene::grain_volume() const
+{
+  return M_PI * std::pow(engine.diameter, 3) / 6.0;
+}
+
+Scene load_scene(const std::string &path, const std::vector<Override> &overrides)
+{
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path + ": cannot open the scene file (no such file)");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException &e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception &e) {
+    throw InputError(path + ": cannot read the scene file: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  const Source source{path, overrides};
+  if (root.IsMap())
+    for (const auto &o : overrides) apply_override(root, o);
+
+  Scene scene;
+  scene.path = path;
+  EngineConfig &c = scene.engine;
+  Scales scales;
+  const Section top(source, scales, root, "");
+  top.allow_only({"description", "grains", "domain", "gravity", "drive", "restitution", "tc",
+                  "seed", "initial", "run", "binning", "output"});
+  const std::string scene_dir = std::filesystem::path(path).parent_path().string();
+
+  // Grains first: sigma is the unit of the lengths given in diameters.
+  const Section grains = top.section("grains");
+  grains.allow_only({"diameter", "mass", "density", "count", "packing_fraction"});
+  c.diameter = grains.positive("diameter");
+  scales.sigma = c.diameter;
+  if (grains.has("mass") && grains.has("density"))
+    grains.fail("density", "cannot be given with grains.mass: give one of them");
+  if (!grains.has("mass") && !grains.has("density"))
+    grains.fail_missing("mass", "or grains.density");
+  c.mass = grains.has("mass") ? grains.positive("mass")
+                              : grains.positive("density") * scene.grain_volume();
+
+  const Section domain = top.section("domain");
+  const std::string type = domain.word("type", "annulus");
+  if (type == "annulus") {
+    c.domain = Domain::Annulus;
+    domain.allow_only({"type", "inner_radius", "outer_radius", "lid"});
+    c.inner_radius = domain.non_negative("inner_radius", Kind::Length, 0.0);
+    c.outer_radius = domain.positive("outer_radius", Kind::Length);
+    if (c.outer_radius <= c.inner_radius + c.diameter)
+      domain.fail("outer_radius", "must exceed inner_radius + sigma = " +
+                                      format_number(c.inner_radius + c.diameter) + " m");
+  } else if (type == "box") {
+    c.domain = Domain::PeriodicBox;
+    domain.allow_only({"type", "box"});
+    if (!domain.has("box")) domain.fail_missing("box", "the periodic box lengths [Lx, Ly, Lz]");
+    const YAML::Node box = domain.node("box");
+    if (!box.IsSequence() || box.size() != 3) domain.fail("box", "must be a list [Lx, Ly, Lz]");
+    YAML::Node lengths;
+    lengths["x"] = box[0];
+    lengths["y"] = box[1];
+    lengths["z"] = box[2];
+    const Section edges(source, scales, lengths, domain.key_path("box"));
+    for (int k = 0; k < 3; k++) {
+      const char *axis = k == 0 ? "x" : k == 1 ? "y" : "z";
+      c.box[k] = edges.number(axis, Kind::Length);
+      if (c.box[k] < 2.0 * c.diameter) domain.fail("box", "lengths must be at least 2 sigma");
+    }
+  } else {
+    domain.fail("type", "must be annulus or box");
+  }
+  const bool annulus = c.domain == Domain::Annulus;
+
+  c.gravity = top.non_negative("gravity", Kind::Plain, annulus ? 9.81 : 0.0);
+  if (!annulus && c.gravity != 0.0) top.fail("gravity", "must be 0 in a periodic box");
+  scales.gravity = c.gravity;
+
+  if (top.has("drive")) {
+    if (!annulus) top.fail_forbidden("drive", "in a periodic box");
+    const Section drive = top.section("drive");
+    drive.allow_only({"shape", "amplitude", "frequency", "phase", "flat_base"});
+    DriveShape shape = DriveShape::Sawtooth;
+    if (!parse_drive_shape(drive.word("shape", "sawtooth"), shape))
+      drive.fail("shape", "must be sawtooth, ramp or sine");
+    const double amplitude = drive.number("amplitude", Kind::Length);
+    if (amplitude < 0.0) drive.fail("amplitude", "must be >= 0");
+    const double frequency = drive.positive("frequency");
+    c.drive = BaseDrive(shape, amplitude, frequency, drive.number("phase", Kind::Plain, 0.0));
+    c.flat_base = drive.boolean("flat_base", false);
+    if (amplitude > 0.0) scales.period = c.drive.period();
+  }
+  const double highest_base = base_top(c);
+
+  if (annulus && domain.has("lid") && !is_none(domain.node("lid"))) {
+    c.lid_height = domain.number("lid", Kind::Length);
+    if (c.lid_height < highest_base + c.diameter)
+      domain.fail("lid", "must be at least one sigma above the highest base position (" +
+                             format_number(highest_base + c.diameter) + " m)");
+  }
+
+  if (!top.has("restitution")) top.fail_missing("restitution");
+  read_restitution(top.section("restitution"), c);
+
+  if (top.has("tc") && !(top.node("tc").IsScalar() && top.node("tc").Scalar() == "default")) {
+    c.tc = top.non_negative("tc", Kind::Time, 0.0);
+  } else {
+    c.tc = Engine::default_tc(c);
+  }
+  scene.seed = static_cast<std::uint64_t>(top.integer("seed", 0, INT64_MAX, 1));
+
+  // Initial state.
+  const Section initial = top.section("initial");
+  initial.allow_only({"data_file", "height", "velocity_sd"});
+  InitialSettings &init = scene.initial;
+  if (initial.has("data_file")) {
+    for (const char *key : {"height", "velocity_sd"})
+      if (initial.has(key)) initial.fail_forbidden(key, "with initial.data_file");
+    init.data_file = resolve(scene_dir, initial.word("data_file", ""));
+    if (!std::filesystem::is_regular_file(init.data_file))
+      initial.fail("data_file", "names no readable file (" + init.data_file + ")");
+  } else {
+    if (!initial.has("velocity_sd")) initial.fail_missing("velocity_sd", "or initial.data_file");
+    init.velocity_sd = initial.non_negative("velocity_sd", Kind::Speed, 0.0);
+    if (annulus) {
+      std::tie(init.height_from, init.height_to) =
+          initial.range("height", Kind::Length, {0.5 * c.diameter, 20.0 * c.diameter});
+      if (init.height_from < 0.5 * c.diameter)
+        initial.fail("height", "must start at least sigma/2 above the highest base position");
+      if (c.lid_height < highest_base + init.height_to + 0.5 * c.diameter)
+        initial.fail("height", "must end at least sigma/2 below the lid");
+    } else if (initial.has("height")) {
+      initial.fail_forbidden("height", "in a periodic box (grains fill the box)");
+    }
+  }
+
+  // Number of grains.
+  const double box_volume = c.box[0] * c.box[1] * c.box[2];
+  if (grains.has("packing_fraction")) {
+    if (annulus) grains.fail_forbidden("packing_fraction", "in the annulus; give grains.count");
+    if (grains.has("count")) grains.fail("count", "and grains.packing_fraction: give only one");
+    const double eta = grains.positive("packing_fraction");
+    scene.grains = static_cast<std::size_t>(std::llround(eta * box_volume / scene.grain_volume()));
+    if (scene.grains == 0) grains.fail("packing_fraction", "gives no grain in the box");
+  } else if (grains.has("count")) {
+    scene.grains = static_cast<std::size_t>(grains.integer("count", 1, 100000000, 0));
+  } else if (init.data_file.empty()) {
+    grains.fail_missing("count");
+  }
+  if (init.data_file.empty()) {
+    const double space =
+        annulus ? M_PI * (c.outer_radius * c.outer_radius - c.inner_radius * c.inner_radius) *
+                      (init.height_to - init.height_from + c.diameter)
+                : box_volume;
+    const double eta = scene.grains * scene.grain_volume() / space;
+    if (eta > kMaxPlacementPackingFraction) {
+      const char *key = grains.has("count") ? "count" : "packing_fraction";
+      grains.fail(key, "is too many to place at random: packing fraction " + format_number(eta) +
+                           " of the placement volume exceeds " +
+                           format_number(kMaxPlacementPackingFraction) +
+                           (annulus ? "; raise initial.height" : ""));
+    }
+  }
+
+  // Run times.
+  const Section run = top.section("run");
+  run.allow_only({"equilibration", "averaging", "sample_interval", "max_events"});
+  RunSettings &r = scene.run;
+  r.equilibration = run.non_negative("equilibration", Kind::Time, 0.0);
+  r.averaging = run.non_negative("averaging", Kind::Time, 0.0);
+  if (r.end_time() <= 0.0) run.fail("averaging", "and run.equilibration must not both be 0");
+  r.max_events = static_cast<std::uint64_t>(run.integer("max_events", 0, INT64_MAX, 0));
+
+  // Outputs.
+  const Section output = top.section("output");
+  output.allow_only({"directory", "fields", "log", "snapshot", "data_file",
+                     "equilibrated_data_file", "log_interval"});
+  OutputSettings &o = scene.output;
+  o.directory = output.word("directory", ".");
+  o.fields = output_path(output, "fields", annulus ? "fields.txt" : "", o.directory);
+  if (!annulus && !o.fields.empty()) output.fail_forbidden("fields", "in a periodic box");
+  o.log = output_path(output, "log", "log.edmd", o.directory);
+  o.snapshot = output_path(output, "snapshot", "final.snapshot", o.directory);
+  o.data_file = output_path(output, "data_file", "final.data", o.directory);
+  o.equilibrated_data_file = output_path(output, "equilibrated_data_file", "", o.directory);
+  o.log_interval = output.positive("log_interval", Kind::Time, o.log_interval);
+
+  // Sampling and binning of the fields.
+  // Without fields (output.fields: none) the binning and sampling keys are
+  // not used, so that one option turns the fields off.
+  const Section binning = top.section("binning");
+  if (!annulus && binning.present()) top.fail_forbidden("binning", "in a periodic box");
+  if (o.fields.empty()) return scene;
+  if (r.averaging > 0.0) {
+    if (!run.has("sample_interval")) run.fail_missing("sample_interval", "to sample the fields");
+    r.sample_interval = run.positive("sample_interval", Kind::Time);
+    if (r.sample_interval > r.averaging)
+      run.fail("sample_interval", "must not exceed run.averaging");
+  }
+  binning.allow_only({"dr", "dz", "z_hi", "weighting", "sectors", "block", "min_weight", "band",
+                      "significance", "reduced"});
+  BinningSettings &b = scene.binning;
+  b.dr = binning.positive("dr", Kind::Plain, b.dr);
+  b.dz = binning.positive("dz", Kind::Plain, b.dz);
+  b.z_hi = binning.number("z_hi", Kind::Length, 20.0 * c.diameter);
+  const double z_lo = c.drive.mean_height();
+  if (b.z_hi <= z_lo) binning.fail("z_hi", "must be above the base's mean height");
+  const std::string weighting = binning.word("weighting", "centre");
+  if (weighting != "centre" && weighting != "center" && weighting != "overlap")
+    binning.fail("weighting", "must be centre, center or overlap");
+  b.overlap_weighting = weighting == "overlap";
+  b.sectors = static_cast<int>(binning.integer("sectors", 1, 100000, 1));
+  b.block = static_cast<int>(binning.integer("block", 1, INT32_MAX, b.block));
+  b.min_weight = binning.non_negative("min_weight", Kind::Plain, b.min_weight);
+  std::tie(b.band_lo, b.band_hi) =
+      binning.range("band", Kind::Length, {z_lo + 2.5 * c.diameter, z_lo + 5.0 * c.diameter});
+  b.significance = binning.positive("significance", Kind::Plain, b.significance);
+  b.reduced = binning.boolean("reduced", b.reduced);
+  if (b.reduced && c.gravity <= 0.0) binning.fail("reduced", "needs gravity > 0");
+  const GridSpec spec = field_grid(scene);
+  if (static_cast<double>(spec.nr) * spec.nz > kMaxBins)
+    binning.fail("dr", "and binning.dz give " + std::to_string(spec.nr) + " x " +
+                           std::to_string(spec.nz) + " bins, too many");
+  return scene;
+}
+
+GridSpec field_grid(const Scene &scene)
+{
+  const EngineConfig &c = scene.engine;
+  const BinningSettings &b = scene.binning;
+  GridSpec spec;
+  spec.r_lo = c.inner_radius;
+  spec.r_hi = c.outer_radius;
+  spec.z_lo = c.drive.mean_height();
+  spec.z_hi = b.z_hi;
+  // Whole bins: the widths are rounded so that the bins tile the ranges.
+  spec.nr =
+      static_cast<int>(std::max(1.0, std::round((spec.r_hi - spec.r_lo) / (b.dr * c.diameter))));
+  spec.nz =
+      static_cast<int>(std::max(1.0, std::round((spec.z_hi - spec.z_lo) / (b.dz * c.diameter))));
+  spec.ntheta = b.sectors;
+  return spec;
+}
+
+FieldFileSettings field_file_settings(const Scene &scene)
+{
+  const EngineConfig &c = scene.engine;
+  const BinningSettings &b = scene.binning;
+  FieldFileSettings s;
+  s.source = "annulus-edmd";
+  s.reduced = b.reduced;
+  s.diameter = c.diameter;
+  s.mass = c.mass;
+  s.gravity = c.gravity;
+  s.band_lo = b.band_lo;
+  s.band_hi = b.band_hi;
+  s.overlap_weighting = b.overlap_weighting;
+  s.samples_per_block = b.block;
+  s.min_weight = b.min_weight;
+  s.significance = b.significance;
+  // Eq. (5) is reported only with an inner wall, as fix annulus/ave does.
+  if (c.inner_radius > 0.0) {
+    s.inner_restitution = c.e_inner;
+    s.outer_restitution = c.e_outer;
+  }
+  s.inner_radius = c.inner_radius;
+  s.outer_radius = c.outer_radius;
+  return s;
+}
+
+}    // namespace annulus::edmd::app

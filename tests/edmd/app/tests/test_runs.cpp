@@ -1,0 +1,152 @@
+// Whole runs of the program: the monolayer scene for a few tenths of a
+// second (log, fields, data file, snapshot), and a restart from a snapshot
+// continuing exactly as the uninterrupted run.
+#include "data_file.h"
+#include "run_log.h"
+#include "scene.h"
+#include "snapshot_file.h"
+#include "test_util.h"
+
+#include <cstring>
+
+namespace annulus::edmd::app::testing {
+namespace {
+
+  std::vector<std::string> lines_of(const std::string &path)
+  {
+    std::istringstream in(read_text(path));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+
+  size_t data_rows(const std::vector<std::string> &lines)
+  {
+    return std::count_if(lines.begin(), lines.end(),
+                         [](const std::string &l) { return !l.empty() && l[0] != '#'; });
+  }
+
+  std::vector<std::string> words(const std::string &line)
+  {
+    std::istringstream in(line);
+    std::vector<std::string> out;
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+  }
+
+  TEST(Run, ShortMonolayerWritesLogFieldsDataAndSnapshot)
+  {
+    const auto dir = scratch_dir();
+    // 0.1 s to settle, 0.2 s of samples every 2 ms in blocks of 10.
+    const ProgramResult r = run({scene_file("monolayer.yaml"), "-q", "-o", dir, "--set",
+                                 "run.equilibration=0.1", "--set", "run.averaging=0.2", "--set",
+                                 "binning.block=10", "--set", "output.log_interval=0.05"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "");    // --quiet
+    EXPECT_EQ(r.err, "");
+
+    const auto log = lines_of(dir + "/log.edmd");
+    const auto header = std::find(log.begin(), log.end(), std::string(RunLog::column_names()));
+    ASSERT_NE(header, log.end());
+    // Rows at 0, 0.05, ..., 0.3 s, each with a value per column.
+    std::vector<std::string> rows;
+    std::copy_if(header + 1, log.end(), std::back_inserter(rows),
+                 [](const std::string &l) { return l[0] != '#'; });
+    ASSERT_EQ(rows.size(), 7u);
+    EXPECT_EQ(words(rows.front())[0], "0");
+    EXPECT_NEAR(std::stod(words(rows.back())[0]), 0.3, 1e-12);
+    for (const auto &row : rows) EXPECT_EQ(words(row).size(), words(*header).size()) << row;
+    EXPECT_GT(std::stoull(words(rows.back())[1]), 0u);    // events happened
+    // The energy columns balance: E - E(0) = W_base - sum of the dissipations.
+    auto column = [&](const std::string &row, const std::string &name) {
+      const auto names = words(*header);
+      const auto at = std::find(names.begin(), names.end(), name) - names.begin();
+      return std::stod(words(row).at(at));
+    };
+    const double energy_change = column(rows.back(), "E_kin[J]") + column(rows.back(), "E_pot[J]") -
+                                 column(rows.front(), "E_kin[J]") -
+                                 column(rows.front(), "E_pot[J]");
+    double dissipated = 0.0;
+    for (const char *d : {"D_grain[J]", "D_base[J]", "D_inner[J]", "D_outer[J]", "D_lid[J]"})
+      dissipated += column(rows.back(), d);
+    const double work = column(rows.back(), "W_base[J]");
+    EXPECT_GT(work, 0.0);
+    EXPECT_NEAR(energy_change, work - dissipated, 1e-8 * work);
+
+    const auto fields = lines_of(dir + "/fields.txt");
+    ASSERT_GT(fields.size(), 12u);
+    EXPECT_EQ(fields[0], "# USER-ANNULUS fields, format 1: (r, z) bins");
+    EXPECT_EQ(fields[1], "# source: annulus-edmd");
+    EXPECT_NE(std::find(fields.begin(), fields.end(),
+                        "# samples: 100 blocks: 10 samples_per_block: 10 weighting: centre "
+                        "min_weight: 10"),
+              fields.end());
+    const auto columns = std::find_if(fields.begin(), fields.end(), [](const std::string &l) {
+      return l.rfind("# columns: ", 0) == 0;
+    });
+    ASSERT_NE(columns, fields.end());
+    const size_t ncolumns = words(*columns).size() - 2;
+    EXPECT_EQ(ncolumns, 40u);
+    EXPECT_EQ(data_rows(fields), 22u * 20u);    // nr x nz of the scene's grid
+    for (auto it = columns + 1; it != fields.end(); ++it) ASSERT_EQ(words(*it).size(), ncolumns);
+    EXPECT_EQ(data_rows(lines_of(dir + "/fields.txt.z")), 20u);
+    EXPECT_EQ(data_rows(lines_of(dir + "/fields.txt.r")), 22u);
+
+    EXPECT_EQ(read_data_file(dir + "/final.data").particles.size(), 661u);
+    EXPECT_EQ(read_data_file(dir + "/equilibrated.data").particles.size(), 661u);
+    const Snapshot end = read_snapshot(dir + "/final.snapshot");
+    EXPECT_NEAR(end.time, 0.3, 1e-12);
+    EXPECT_EQ(end.particles.size(), 661u);
+  }
+
+  // run(0 -> 2T) equals run(0 -> T) + restart + run(T -> 2T), bitwise: the
+  // snapshot carries the whole state and the stops of the two runs differ.
+  TEST(Run, RestartContinuesExactly)
+  {
+    const auto dir = scratch_dir();
+    const std::vector<std::string> common = {"-q",
+                                             "--set",
+                                             "output.fields=none",
+                                             "--set",
+                                             "run.equilibration=0",
+                                             "--set",
+                                             "output.log_interval=0.03"};
+    auto with = [&](std::vector<std::string> args) {
+      args.insert(args.begin(), scene_file("monolayer.yaml"));
+      args.insert(args.end(), common.begin(), common.end());
+      return run(args);
+    };
+    ProgramResult r = with({"-o", dir + "/whole", "--set", "run.averaging=0.2"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = with({"-o", dir + "/first", "--set", "run.averaging=0.1"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = with({"-o", dir + "/second", "--set", "run.averaging=0.2", "--restart",
+              dir + "/first/final.snapshot"});
+    ASSERT_EQ(r.status, 0) << r.err;
+
+    const Snapshot whole = read_snapshot(dir + "/whole/final.snapshot");
+    const Snapshot continued = read_snapshot(dir + "/second/final.snapshot");
+    EXPECT_EQ(whole.time, continued.time);
+    // Collisions and energies bitwise. Not the events: the engine rebuilds its
+    // cell lists on a restart, which may count a few more cell crossings.
+    const Tallies &a = whole.tallies, &b = continued.tallies;
+    for (auto count :
+         {&Tallies::grain_collisions, &Tallies::base_collisions, &Tallies::inner_collisions,
+          &Tallies::outer_collisions, &Tallies::lid_collisions, &Tallies::tc_elastic})
+      EXPECT_EQ(a.*count, b.*count);
+    for (auto energy : {&Tallies::work_base, &Tallies::dissipated_grain, &Tallies::dissipated_base,
+                        &Tallies::dissipated_inner, &Tallies::dissipated_outer,
+                        &Tallies::dissipated_lid, &Tallies::grain_virial})
+      EXPECT_EQ(std::memcmp(&(a.*energy), &(b.*energy), sizeof(double)), 0);
+    EXPECT_EQ(whole.max_overlap_seen, continued.max_overlap_seen);
+    ASSERT_EQ(whole.particles.size(), continued.particles.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < whole.particles.size(); i++)
+      differing +=
+          std::memcmp(&whole.particles[i], &continued.particles[i], sizeof(ParticleState)) != 0;
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(read_text(dir + "/whole/final.data"), read_text(dir + "/second/final.data"));
+  }
+
+}    // namespace
+}    // namespace annulus::edmd::app::testing

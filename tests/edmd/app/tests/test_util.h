@@ -1,0 +1,130 @@
+// Helpers of the annulus-edmd front-end tests: scratch directories, scene
+// files written from text, and the program run in-process.
+#ifndef ANNULUS_EDMD_APP_TEST_UTIL_H
+#define ANNULUS_EDMD_APP_TEST_UTIL_H
+
+#include "program.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace annulus::edmd::app::testing {
+
+inline std::string scene_file(const std::string &name)
+{
+  return std::string(ANNULUS_EDMD_SCENES) + "/" + name;
+}
+
+// A fresh directory for one test, named after it, in the build tree.
+inline std::string scratch_dir()
+{
+  const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  for (char &c : name)
+    if (c == '/') c = '_';
+  const auto dir = std::filesystem::path(ANNULUS_EDMD_TEST_OUTPUT) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline std::string write_text(const std::string &path, const std::string &text)
+{
+  std::ofstream(path) << text;
+  return path;
+}
+
+inline std::string read_text(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct ProgramResult {
+  int status;
+  std::string out, err;
+};
+
+inline ProgramResult run(const std::vector<std::string> &args)
+{
+  std::vector<const char *> argv{"annulus-edmd"};
+  for (const auto &a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int status = run_program(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {status, out.str(), err.str()};
+}
+
+// A small valid annulus scene; tests replace single lines of it.
+inline const char *small_scene()
+{
+  return R"(grains:
+  diameter: 0.005
+  mass: 1.874e-4
+  count: 50
+domain:
+  type: annulus
+  inner_radius: {sigma: 3.5}
+  outer_radius: {sigma: 14.5}
+drive:
+  shape: sawtooth
+  amplitude: 1.12e-3
+  frequency: 50
+restitution:
+  grain: 0.91
+  base: 0.91
+  inner: 0.79
+  outer: 0.79
+seed: 7
+initial:
+  height: [{sigma: 0.5}, {sigma: 4}]
+  velocity_sd: 0.1
+run:
+  equilibration: 0.02
+  averaging: 0.04
+  sample_interval: 0.002
+binning:
+  block: 5
+output:
+  log_interval: 0.02
+)";
+}
+
+// One edit of small_scene(): the first line starting with line_start (after
+// its indentation) is replaced by `replacement`, indented alike.
+struct Edit {
+  std::string line_start, replacement;
+};
+
+inline std::string edited_scene(const std::vector<Edit> &edits)
+{
+  std::string text = small_scene();
+  for (const auto &e : edits) {
+    std::istringstream in(text);
+    std::string out, line;
+    bool found = false;
+    while (std::getline(in, line)) {
+      const auto indent = line.find_first_not_of(' ');
+      if (!found && indent != std::string::npos &&
+          line.compare(indent, e.line_start.size(), e.line_start) == 0) {
+        out += line.substr(0, indent) + e.replacement + "\n";
+        found = true;
+      } else {
+        out += line + "\n";
+      }
+    }
+    EXPECT_TRUE(found) << "no line starts with " << e.line_start;
+    text = out;
+  }
+  return text;
+}
+
+}    // namespace annulus::edmd::app::testing
+
+#endif

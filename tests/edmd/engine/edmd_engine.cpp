@@ -1,0 +1,1452 @@
+// Event-driven hard-sphere engine (see edmd_engine.h).
+//
+// Design:
+// - One calendar entry per particle (EventHeap), keyed by the earlier of its
+//   best collision candidate and its next cell crossing. A pair candidate
+//   stores the partner's collision count at prediction time; when the entry
+//   comes up and the partner has collided since, the entry is stale and the
+//   particle is re-predicted (lazy invalidation, not counted as an event).
+// - Local clocks: a particle's stored state changes only when it collides.
+//   Cell crossings change only its cell, so every prediction is a pure
+//   function of the stored states, which is what makes a restart from a
+//   Snapshot continue identically.
+// - Cell lists with cells slightly wider than sigma. In the annulus, layer 0
+//   is every height from which a grain can reach the base (open below) and
+//   the top layer is open above; only grains in layer 0 predict base impacts,
+//   only cells touching a wall predict wall impacts. After a collision a
+//   grain is re-predicted against its 27 neighbouring cells, after a cell
+//   crossing only against the 9 that just became neighbours.
+// - The hot loop (pair predictions) is branch-free and, with SSE2, times two
+//   candidates at once: which candidates meet is unpredictable, and branch
+//   mispredictions cost more than the arithmetic.
+#include "edmd_engine.h"
+
+#include "edmd_event_heap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace annulus::edmd {
+
+namespace {
+
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  // Cells are this much (relative) wider than sigma, and wall/base flags
+  // reach this much further, so that round-off in a cell assignment can never
+  // hide a contact.
+  constexpr double kCellMargin = 1e-6;
+  // Overlap (relative to sigma) accepted in the input, round-off of touching
+  // grains in a snapshot.
+  constexpr double kInputTolerance = 1e-10;
+  // Largest depth (in sigma) by which the sine root search may miss a graze.
+  constexpr double kGrazeTolerance = 1e-12;
+
+  enum class Kind : std::uint8_t { None, Pair, Inner, Outer, Base, Lid };
+
+  // The stored state of a grain at its local clock t and its collision count:
+  // all that a prediction reads of a neighbour, in one cache line, in an
+  // array of its own so that the neighbours' states stay in cache.
+  struct alignas(64) Motion {
+    double x, y, z, vx, vy, vz, t;
+    std::uint64_t collisions;
+  };
+
+  // The bookkeeping of a grain: its calendar entry's contents and its cell.
+  struct Grain {
+    double t_last_collision;
+    // Best collision candidate.
+    double coll_time;
+    double base_speed;    // base velocity at the predicted base impact
+    std::uint64_t partner_collisions;
+    int partner;
+    Kind kind;
+    std::int8_t cross_axis, cross_dir;    // next crossing
+    std::int8_t last_axis, last_dir;      // crossing that brought it here (-1: none)
+    double cross_time;
+    // Cell: coordinates along the axes (unwrapped in the periodic box, for
+    // the crossing times), wrapped coordinates and the flat index.
+    int ix, iy, iz;
+    int cx, cy, cz, cell;
+    int slot;    // position in its cell's slots
+  };
+
+  // Nearest integer (ties to even) for |v| < 2^51, inline and branch-free:
+  // adding and removing 1.5 * 2^52 rounds in the default rounding mode
+  // (std::nearbyint is a library call here). round_nearest(-v) is exactly
+  // -round_nearest(v).
+  constexpr double kRoundingShift = 6755399441055744.0;
+  inline double round_nearest(double v)
+  {
+    return (v + kRoundingShift) - kRoundingShift;
+  }
+
+  // The larger of two numbers as one instruction where available: the
+  // comparisons here are unpredictable and a branch costs more than the math.
+  inline double max_of(double a, double b)
+  {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(a), _mm_set_sd(b)));
+#else
+    return a < b ? b : a;
+#endif
+  }
+
+  // condition ? a : b by bit masks: compilers tend to branch on a ternary,
+  // and these conditions are unpredictable.
+  inline double select(bool condition, double a, double b)
+  {
+    std::uint64_t ua, ub;
+    std::memcpy(&ua, &a, sizeof ua);
+    std::memcpy(&ub, &b, sizeof ub);
+    const std::uint64_t mask = -static_cast<std::uint64_t>(condition);
+    const std::uint64_t bits = (ua & mask) | (ub & ~mask);
+    double out;
+    std::memcpy(&out, &bits, sizeof out);
+    return out;
+  }
+
+  // Minimum image of a difference along a periodic axis of length L (inverse
+  // 1 / L), branch-free and exactly antisymmetric.
+  inline double minimum_image(double d, double length, double inverse)
+  {
+    return d - length * round_nearest(d * inverse);
+  }
+
+  std::string particle_message(std::size_t i, const std::string &what)
+  {
+    std::ostringstream out;
+    out << "particle " << i << ": " << what;
+    return out.str();
+  }
+
+  [[noreturn]] void fail(const std::string &what)
+  {
+    throw std::invalid_argument("edmd engine: " + what);
+  }
+
+  void require(bool ok, const std::string &what)
+  {
+    if (!ok) fail(what);
+  }
+
+  int wrap_index(int i, int n)
+  {
+    const int r = i % n;
+    return r < 0 ? r + n : r;
+  }
+
+  double wrap_coordinate(double x, double length)
+  {
+    if (x >= length || x < 0.0) x -= length * std::floor(x / length);
+    if (x >= length) x = 0.0;    // x just below 0 rounds to length
+    return x;
+  }
+
+}    // namespace
+
+struct Engine::Impl {
+  EngineConfig cfg;
+  double time = 0.0;
+  Tallies tallies;
+  double max_overlap = 0.0;
+
+  // Derived constants.
+  bool periodic = false;
+  double sigma = 0.0, sigma2 = 0.0, half_sigma = 0.0, mass = 0.0, gravity = 0.0, tc = 0.0;
+  bool has_inner = false, has_lid = false;
+  double inner_contact = 0.0, outer_contact = 0.0, lid_contact = kInf;    // centre radii/height
+  double box[3] = {0.0, 0.0, 0.0}, inv_box[3] = {0.0, 0.0, 0.0};
+  enum class BaseShape { Static, Pieces, Sine } base_shape = BaseShape::Static;
+  double piece_cycles = 0.5, piece_offset = 0.25;    // linear pieces, in drive cycles
+  double base_curvature_bound = 0.0;                 // bound on |d2/dt2 (grain - base)|
+  double min_separation_speed = 0.0;
+  double base_acceleration_bound = 0.0;    // bound on |d2/dt2 (grain - base)|
+
+  // Cell grid.
+  int n[3] = {1, 1, 1};
+  double width[3] = {1.0, 1.0, 1.0};
+  double origin[3] = {0.0, 0.0, 0.0};
+  double layer0_top = 0.0;    // annulus: top of the open bottom layer
+  // Cell contents: cell c holds cell_count[c] grains in
+  // cell_slots[c * slot_capacity ...], contiguous so that a scan does not
+  // chase pointers. The capacity doubles if a cell ever overflows (a regular
+  // cell holds at most 8 grains; only the open layers can hold more).
+  std::vector<int> cell_slots;
+  std::vector<std::uint16_t> cell_count;
+  int slot_capacity = 8;
+  std::vector<int> candidates;               // scratch of best_pair
+  std::vector<std::uint8_t> column_flags;    // kNearInner | kNearOuter
+  std::vector<std::uint8_t> layer_near_lid;
+  static constexpr std::uint8_t kNearInner = 1, kNearOuter = 2;
+
+  std::vector<Motion> motion;
+  std::vector<Grain> grains;
+  EventHeap heap;
+
+  // ---------------------------------------------------------------- setup --
+
+  void validate_config()
+  {
+    const EngineConfig &c = cfg;
+    require(std::isfinite(c.diameter) && c.diameter > 0.0, "diameter must be positive");
+    require(std::isfinite(c.mass) && c.mass > 0.0, "mass must be positive");
+    require(std::isfinite(c.gravity) && c.gravity >= 0.0, "gravity must be >= 0");
+    const double e[] = {c.e_grain, c.e_base, c.e_inner, c.e_outer, c.e_lid};
+    const char *names[] = {"e_grain", "e_base", "e_inner", "e_outer", "e_lid"};
+    for (int k = 0; k < 5; ++k) {
+      std::ostringstream what;
+      what << names[k] << " = " << e[k] << " must be finite and >= 0";
+      require(std::isfinite(e[k]) && e[k] >= 0.0, what.str());
+    }
+    require(!std::isnan(c.tc), "tc is NaN");
+    if (c.domain == Domain::PeriodicBox) {
+      require(c.gravity == 0.0, "gravity must be 0 in a periodic box");
+      for (int k = 0; k < 3; ++k) {
+        std::ostringstream what;
+        what << "box[" << k << "] = " << c.box[k] << " must be at least 3 diameters";
+        require(std::isfinite(c.box[k]) && c.box[k] >= 3.0 * c.diameter * (1.0 + kCellMargin),
+                what.str());
+      }
+    } else {
+      require(std::isfinite(c.inner_radius) && c.inner_radius >= 0.0, "inner_radius must be >= 0");
+      std::ostringstream what;
+      what << "outer_radius = " << c.outer_radius
+           << " must exceed inner_radius + diameter = " << c.inner_radius + c.diameter;
+      require(std::isfinite(c.outer_radius) && c.outer_radius > c.inner_radius + c.diameter,
+              what.str());
+      const BaseDrive &d = c.drive;
+      require(std::isfinite(d.amplitude()) && std::isfinite(d.mean_height()) &&
+                  std::isfinite(d.phase()),
+              "drive amplitude, phase and mean height must be finite");
+      require(d.amplitude() == 0.0 || (std::isfinite(d.frequency()) && d.frequency() > 0.0),
+              "drive frequency must be positive");
+      require(!(c.lid_height <= d.mean_height() + std::fabs(d.amplitude()) + c.diameter),
+              "lid_height must be more than one diameter above the highest base position");
+      require(!std::isnan(c.lid_height), "lid_height is NaN");
+    }
+  }
+
+  void derive_constants()
+  {
+    periodic = cfg.domain == Domain::PeriodicBox;
+    sigma = cfg.diameter;
+    sigma2 = sigma * sigma;
+    half_sigma = 0.5 * sigma;
+    mass = cfg.mass;
+    gravity = periodic ? 0.0 : cfg.gravity;
+    tc = cfg.tc < 0.0 ? Engine::default_tc(cfg) : cfg.tc;
+    if (periodic) {
+      for (int k = 0; k < 3; ++k) {
+        box[k] = cfg.box[k];
+        inv_box[k] = 1.0 / box[k];
+      }
+      return;
+    }
+    has_inner = cfg.inner_radius > 0.0;
+    inner_contact = cfg.inner_radius + half_sigma;
+    outer_contact = cfg.outer_radius - half_sigma;
+    has_lid = std::isfinite(cfg.lid_height);
+    lid_contact = cfg.lid_height - half_sigma;
+    const BaseDrive &d = cfg.drive;
+    if (cfg.flat_base || d.amplitude() == 0.0) {
+      base_shape = BaseShape::Static;
+    } else if (d.shape() == DriveShape::Sine) {
+      base_shape = BaseShape::Sine;
+      const double omega = kTwoPi * d.frequency();
+      // |g''| <= gravity + A omega^2; a little slack covers the round-off of
+      // the evaluated function.
+      base_curvature_bound = (gravity + std::fabs(d.amplitude()) * omega * omega) * (1.0 + 1e-6);
+    } else {
+      base_shape = BaseShape::Pieces;
+      // Sawtooth: half-period pieces starting at the turning points (cycle
+      // fraction 1/4, 3/4); ramp: whole-period pieces starting at the jump (1/2).
+      piece_cycles = d.shape() == DriveShape::Sawtooth ? 0.5 : 1.0;
+      piece_offset = d.shape() == DriveShape::Sawtooth ? 0.25 : 0.5;
+    }
+    // Safety net only (never reached in a regular run): a base or wall impact
+    // leaves the grain separating at least this fast, so a degenerate contact
+    // cannot repeat at the same instant.
+    const double speed_scale = std::max(std::sqrt(gravity * sigma), d.peak_speed());
+    min_separation_speed = 1e-12 * speed_scale;
+    base_acceleration_bound = base_shape == BaseShape::Sine ? base_curvature_bound : gravity;
+  }
+
+  double base_height(double t) const
+  {
+    return base_shape == BaseShape::Static ? cfg.drive.mean_height() : cfg.drive.position(t);
+  }
+
+  double base_top() const
+  {
+    return cfg.drive.mean_height() + (cfg.flat_base ? 0.0 : std::fabs(cfg.drive.amplitude()));
+  }
+
+  void build_grid(const std::vector<ParticleState> &states)
+  {
+    const double min_width = sigma * (1.0 + kCellMargin);
+    if (periodic) {
+      for (int k = 0; k < 3; ++k) {
+        n[k] = std::max(3, static_cast<int>(std::floor(box[k] / min_width)));
+        width[k] = box[k] / n[k];
+        origin[k] = 0.0;
+      }
+    } else {
+      const double span = 2.0 * cfg.outer_radius;
+      n[0] = n[1] = std::max(1, static_cast<int>(std::floor(span / min_width)));
+      width[0] = width[1] = span / n[0];
+      origin[0] = origin[1] = -cfg.outer_radius;
+      width[2] = width[0];
+      layer0_top = base_top() + half_sigma * (1.0 + 2.0 * kCellMargin);
+      // Regular layers up to a height from the number of grains (a loose bed
+      // of n sigma^3 = 0.4, twice over, plus 10 sigma) or above the highest
+      // initial grain, whichever is higher; the top layer is open.
+      const double area =
+          0.5 * kTwoPi *
+          (cfg.outer_radius * cfg.outer_radius - cfg.inner_radius * cfg.inner_radius);
+      double cover = 2.0 * states.size() * sigma2 * sigma / (0.4 * area) + 10.0 * sigma;
+      for (const ParticleState &p : states) cover = std::max(cover, p.z - layer0_top + 5.0 * sigma);
+      if (has_lid) cover = lid_contact - layer0_top + sigma;
+      cover = std::min(cover, 1e6 * sigma);
+      n[2] = std::max(3, 2 + static_cast<int>(std::ceil(cover / width[2])));
+      origin[2] = layer0_top - width[2];
+    }
+    const std::size_t cells = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+    cell_count.assign(cells, 0);
+    cell_slots.assign(cells * slot_capacity, -1);
+    column_flags.assign(static_cast<std::size_t>(n[0]) * n[1], 0);
+    layer_near_lid.assign(n[2], 0);
+    if (periodic) return;
+    const double reach = kCellMargin * sigma;
+    for (int iy = 0; iy < n[1]; ++iy) {
+      for (int ix = 0; ix < n[0]; ++ix) {
+        const double x0 = origin[0] + ix * width[0], x1 = x0 + width[0];
+        const double y0 = origin[1] + iy * width[1], y1 = y0 + width[1];
+        const double nearest_x = std::clamp(0.0, x0, x1), nearest_y = std::clamp(0.0, y0, y1);
+        const double far_x = std::max(std::fabs(x0), std::fabs(x1));
+        const double far_y = std::max(std::fabs(y0), std::fabs(y1));
+        const double r_min = std::hypot(nearest_x, nearest_y), r_max = std::hypot(far_x, far_y);
+        std::uint8_t flags = 0;
+        if (has_inner && r_min <= inner_contact + reach) flags |= kNearInner;
+        if (r_max >= outer_contact - reach) flags |= kNearOuter;
+        column_flags[iy * n[0] + ix] = flags;
+      }
+    }
+    for (int iz = 0; iz < n[2]; ++iz)
+      layer_near_lid[iz] = has_lid && upper(2, iz) >= lid_contact - reach;
+  }
+
+  // Cell boundaries along an axis (unwrapped index in the periodic box). In
+  // the annulus layer 0 is open below and the top layer open above.
+  double lower(int axis, int i) const
+  {
+    if (axis == 2 && !periodic && i == 0) return -kInf;
+    return origin[axis] + i * width[axis];
+  }
+  double upper(int axis, int i) const
+  {
+    if (axis == 2 && !periodic && i == n[2] - 1) return kInf;
+    return origin[axis] + (i + 1) * width[axis];
+  }
+
+  int coordinate_index(int axis, double x) const
+  {
+    const double s = std::floor((x - origin[axis]) / width[axis]);
+    if (periodic) return std::clamp(static_cast<int>(s), 0, n[axis] - 1);
+    if (!(s > 0.0)) return 0;    // also NaN-safe
+    if (s >= n[axis] - 1) return n[axis] - 1;
+    return static_cast<int>(s);
+  }
+
+  int flat_cell(int cx, int cy, int cz) const { return (cz * n[1] + cy) * n[0] + cx; }
+
+  // Wrapped coordinates and flat index from the (unwrapped) coordinates.
+  void update_cell_index(Grain &p) const
+  {
+    p.cx = periodic ? wrap_index(p.ix, n[0]) : p.ix;
+    p.cy = periodic ? wrap_index(p.iy, n[1]) : p.iy;
+    p.cz = periodic ? wrap_index(p.iz, n[2]) : p.iz;
+    p.cell = flat_cell(p.cx, p.cy, p.cz);
+  }
+
+  // Neighbouring coordinates along an axis of a wrapped coordinate c: up to
+  // three, periodic or clamped at the grid's ends.
+  struct Neighbours {
+    int count;
+    int c[3];
+  };
+  std::vector<Neighbours> neighbours[3];
+
+  void build_neighbour_tables()
+  {
+    for (int k = 0; k < 3; ++k) {
+      neighbours[k].assign(n[k], Neighbours{0, {0, 0, 0}});
+      for (int c = 0; c < n[k]; ++c) {
+        Neighbours &nb = neighbours[k][c];
+        for (int d = -1; d <= 1; ++d) {
+          int q = c + d;
+          if (periodic)
+            q = wrap_index(q, n[k]);
+          else if (q < 0 || q >= n[k])
+            continue;
+          bool seen = false;    // a periodic axis of fewer than 3 cells
+          for (int m = 0; m < nb.count; ++m) seen = seen || nb.c[m] == q;
+          if (!seen) nb.c[nb.count++] = q;
+        }
+      }
+    }
+  }
+
+  // Neighbour cells of (cx, cy, cz); along `plane_axis` (if >= 0) only the
+  // wrapped coordinate `plane`. The usual shapes (3 x 3 x 3, or a plane of
+  // 3 x 3) are unrolled: even fixed trip counts cost mispredictions when
+  // nested.
+  template <class Visit>
+  void for_neighbour_cells(const Grain &p, int plane_axis, int plane, Visit visit) const
+  {
+    Neighbours single{1, {plane, 0, 0}};
+    const Neighbours &nx = plane_axis == 0 ? single : neighbours[0][p.cx];
+    const Neighbours &ny = plane_axis == 1 ? single : neighbours[1][p.cy];
+    const Neighbours &nz = plane_axis == 2 ? single : neighbours[2][p.cz];
+    const int sy = n[0], sz = n[0] * n[1];
+    if (nx.count == 3 && ny.count == 3 && nz.count == 3) {
+      auto row = [&](int a, int b) {
+        const int r = nz.c[a] * sz + ny.c[b] * sy;
+        visit(r + nx.c[0]);
+        visit(r + nx.c[1]);
+        visit(r + nx.c[2]);
+      };
+      for (int a = 0; a < 3; ++a) {
+        row(a, 0);
+        row(a, 1);
+        row(a, 2);
+      }
+      return;
+    }
+    const int counts = nx.count * 9 + ny.count * 3 + nz.count;
+    if (counts == 1 * 9 + 3 * 3 + 3 || counts == 3 * 9 + 1 * 3 + 3 || counts == 3 * 9 + 3 * 3 + 1) {
+      // A plane: the axis of count 1 is fixed; the other two span 3 x 3.
+      const Neighbours *axes[3] = {&nx, &ny, &nz};
+      const int strides[3] = {1, sy, sz};
+      const int fixed = nx.count == 1 ? 0 : (ny.count == 1 ? 1 : 2);
+      const int u = fixed == 0 ? 1 : 0, v = fixed == 2 ? 1 : 2;
+      const int base = axes[fixed]->c[0] * strides[fixed];
+      const int u0 = axes[u]->c[0] * strides[u], u1 = axes[u]->c[1] * strides[u],
+                u2 = axes[u]->c[2] * strides[u];
+      auto row = [&](int a) {
+        const int r = base + axes[v]->c[a] * strides[v];
+        visit(r + u0);
+        visit(r + u1);
+        visit(r + u2);
+      };
+      row(0);
+      row(1);
+      row(2);
+      return;
+    }
+    for (int a = 0; a < nz.count; ++a)
+      for (int b = 0; b < ny.count; ++b) {
+        const int row = nz.c[a] * sz + ny.c[b] * sy;
+        for (int c = 0; c < nx.count; ++c) visit(row + nx.c[c]);
+      }
+  }
+
+  void link(int i)
+  {
+    Grain &p = grains[i];
+    if (cell_count[p.cell] == slot_capacity) grow_cells();
+    const int k = cell_count[p.cell]++;
+    cell_slots[static_cast<std::size_t>(p.cell) * slot_capacity + k] = i;
+    p.slot = k;
+  }
+
+  void unlink(int i)
+  {
+    const Grain &p = grains[i];
+    int *slots = &cell_slots[static_cast<std::size_t>(p.cell) * slot_capacity];
+    const int last = --cell_count[p.cell];
+    const int moved = slots[last];
+    slots[p.slot] = moved;
+    grains[moved].slot = p.slot;
+  }
+
+  void grow_cells()
+  {
+    require(slot_capacity < 32768, "too many grains in one cell");
+    const int capacity = 2 * slot_capacity;
+    std::vector<int> slots(cell_count.size() * capacity, -1);
+    for (std::size_t c = 0; c < cell_count.size(); ++c)
+      std::copy_n(&cell_slots[c * slot_capacity], cell_count[c], &slots[c * capacity]);
+    cell_slots.swap(slots);
+    slot_capacity = capacity;
+  }
+
+  const int *cell_begin(int cell) const
+  {
+    return &cell_slots[static_cast<std::size_t>(cell) * slot_capacity];
+  }
+
+  // Cell of a grain from its stored position, then its next crossing.
+  void assign_cell_from_state(int i)
+  {
+    Grain &p = grains[i];
+    const Motion &m = motion[i];
+    p.ix = coordinate_index(0, m.x);
+    p.iy = coordinate_index(1, m.y);
+    p.iz = coordinate_index(2, m.z);
+    p.last_axis = -1;
+    p.last_dir = 0;
+    update_cell_index(p);
+    predict_crossing(i, m.t);
+  }
+
+  // ------------------------------------------------------------ kinematics --
+
+  void advance(Motion &p, double t) const
+  {
+    const double dt = t - p.t;
+    p.x += p.vx * dt;
+    p.y += p.vy * dt;
+    p.z += (p.vz - 0.5 * gravity * dt) * dt;
+    p.vz -= gravity * dt;
+    p.t = t;
+  }
+
+  ParticleState state_at(int i, double t) const
+  {
+    Motion q = motion[i];
+    advance(q, t);
+    ParticleState s;
+    s.x = q.x;
+    s.y = q.y;
+    s.z = q.z;
+    if (periodic) {
+      s.x = wrap_coordinate(s.x, box[0]);
+      s.y = wrap_coordinate(s.y, box[1]);
+      s.z = wrap_coordinate(s.z, box[2]);
+    }
+    s.vx = q.vx;
+    s.vy = q.vy;
+    s.vz = q.vz;
+    s.t_local = t;
+    s.t_last_collision = grains[i].t_last_collision;
+    s.collisions = q.collisions;
+    return s;
+  }
+
+  // ---------------------------------------------------------- predictions --
+
+  // Earliest contact of two grains from their stored states. Exactly
+  // symmetric in (a, b): swapping them negates every difference exactly, which
+  // leaves the products and so the result unchanged bit for bit. Periodic:
+  // the periodic box (no gravity; with gravity 0 the general expressions
+  // give the same bits).
+  template <bool Periodic>
+  inline double pair_time(const Motion &a, const Motion &b, double now) const
+  {
+    const double tm = max_of(a.t, b.t);
+    const double da = tm - a.t, db = tm - b.t;
+    double dx = (b.x + b.vx * db) - (a.x + a.vx * da);
+    double dy = (b.y + b.vy * db) - (a.y + a.vy * da);
+    double dz, dvz;
+    if (Periodic) {
+      dz = (b.z + b.vz * db) - (a.z + a.vz * da);
+      dvz = b.vz - a.vz;
+    } else {
+      dz = (b.z + (b.vz - 0.5 * gravity * db) * db) - (a.z + (a.vz - 0.5 * gravity * da) * da);
+      dvz = (b.vz - gravity * db) - (a.vz - gravity * da);
+    }
+    const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
+    if (Periodic) {
+      dx = minimum_image(dx, box[0], inv_box[0]);
+      dy = minimum_image(dy, box[1], inv_box[1]);
+      dz = minimum_image(dz, box[2], inv_box[2]);
+    }
+    // Computed without branches (the outcome is unpredictable, half the
+    // neighbours recede), then selected: receding or tangential (bb >= 0) or
+    // missing (disc < 0) pairs never meet; touching or overlapping ones that
+    // approach (cc <= 0) meet at once.
+    const double bb = dx * dvx + dy * dvy + dz * dvz;
+    const double cc = dx * dx + dy * dy + dz * dz - sigma2;
+    const double aa = dvx * dvx + dvy * dvy + dvz * dvz;
+    const double disc = bb * bb - aa * cc;
+    // cc <= 0 (and bb < 0) gives tau <= 0, clamped to 0: contact at once.
+    const double tau = max_of(cc / (std::sqrt(max_of(disc, 0.0)) - bb), 0.0);
+    const double t = max_of(tm + tau, now);
+    return select((bb < 0.0) & (disc >= 0.0), t, kInf);
+  }
+
+  double inner_time(const Motion &p, double now) const
+  {
+    const double bb = p.x * p.vx + p.y * p.vy;
+    if (bb >= 0.0) return kInf;
+    const double cc = p.x * p.x + p.y * p.y - inner_contact * inner_contact;
+    if (cc <= 0.0) return std::max(p.t, now);
+    const double aa = p.vx * p.vx + p.vy * p.vy;
+    const double disc = bb * bb - aa * cc;
+    if (disc < 0.0) return kInf;
+    return std::max(p.t + cc / (std::sqrt(disc) - bb), now);
+  }
+
+  double outer_time(const Motion &p, double now) const
+  {
+    const double aa = p.vx * p.vx + p.vy * p.vy;
+    if (aa == 0.0) return kInf;
+    const double bb = p.x * p.vx + p.y * p.vy;
+    const double cc = p.x * p.x + p.y * p.y - outer_contact * outer_contact;
+    const double disc = bb * bb - aa * cc;
+    // Touching or (round-off) outside, and leaving or never coming back in.
+    if (cc >= 0.0 && (bb > 0.0 || disc < 0.0)) return std::max(p.t, now);
+    if (disc < 0.0) return kInf;
+    const double root = std::sqrt(disc);
+    const double tau = bb >= 0.0 ? -cc / (bb + root) : (root - bb) / aa;    // the larger root
+    return std::max(p.t + tau, now);
+  }
+
+  double lid_time(const Motion &p, double now) const
+  {
+    if (p.vz <= 0.0) return kInf;    // gravity can only turn it down
+    const double cc = lid_contact - p.z;
+    if (cc <= 0.0) return std::max(p.t, now);
+    const double disc = p.vz * p.vz - 2.0 * gravity * cc;
+    if (disc < 0.0) return kInf;
+    return std::max(p.t + 2.0 * cc / (p.vz + std::sqrt(disc)), now);
+  }
+
+  // First time in [lo, hi] at which f(tau) = c0 + c1 tau - g tau^2 / 2
+  // (tau = t - t0, the gap to a linear base piece) is <= 0 and decreasing;
+  // infinite if none.
+  double piece_contact(double c0, double c1, double t0, double lo, double hi) const
+  {
+    double t;
+    if (gravity > 0.0) {
+      const double disc = c1 * c1 + 2.0 * gravity * c0;
+      if (disc < 0.0) {
+        // Below the base line throughout (round-off): collide once approaching.
+        t = std::max(lo, t0 + c1 / gravity);
+      } else {
+        const double root = std::sqrt(disc);
+        const double tau = c1 >= 0.0 ? (c1 + root) / gravity : 2.0 * c0 / (root - c1);
+        t = std::max(t0 + tau, lo);    // past the descending root: below and approaching
+      }
+    } else {
+      if (c1 >= 0.0) return kInf;
+      t = std::max(t0 + c0 / (-c1), lo);
+    }
+    return t <= hi ? t : kInf;
+  }
+
+  double base_time(const Motion &p, double now, double &speed) const
+  {
+    const BaseDrive &d = cfg.drive;
+    const double t_start = std::max(p.t, now);
+    if (base_shape == BaseShape::Static) {
+      const double t = piece_contact(p.z - half_sigma - d.mean_height(), p.vz, p.t, t_start, kInf);
+      speed = cfg.flat_base && t < kInf ? d.velocity(t) : 0.0;
+      return t;
+    }
+    if (base_shape == BaseShape::Sine) return sine_base_time(p, t_start, speed);
+    const double f = d.frequency(), phase_cycles = d.phase() / kTwoPi;
+    auto piece_start = [&](double k) {
+      return (piece_offset + k * piece_cycles - phase_cycles) / f;
+    };
+    double k = std::floor((f * t_start + phase_cycles - piece_offset) / piece_cycles);
+    while (piece_start(k) > t_start) k -= 1.0;
+    while (piece_start(k + 1.0) <= t_start) k += 1.0;
+    // A grain in layer 0 lands within its flight; the bound only guards
+    // against a grain that never comes down (no gravity, moving away).
+    for (int searched = 0; searched < 1000000; ++searched, k += 1.0) {
+      const double ta = piece_start(k), tb = piece_start(k + 1.0);
+      const double mid = 0.5 * (ta + tb);
+      const double z_mid = d.position(mid), v = d.velocity(mid);
+      const double c0 = p.z - half_sigma - (z_mid + v * (p.t - mid));
+      const double t = piece_contact(c0, p.vz - v, p.t, std::max(t_start, ta), tb);
+      if (t < kInf) {
+        speed = v;
+        return t;
+      }
+    }
+    return kInf;
+  }
+
+  // Sine base: gap g(t) = grain bottom - base, with |g''| <= K. From a point
+  // with g >= 0 the lower bound g + g' s - K s^2 / 2 stays positive for
+  // s < (g' + sqrt(g'^2 + 2 K g)) / K, so a step of that size never skips a
+  // root (near a simple root it is a Newton step from the safe side). Steps
+  // are at least ds_min = sqrt(8 tol / K): a dip below zero between two
+  // points with g >= 0 that far apart is at most K ds_min^2 / 8 = tol deep,
+  // so at worst a graze of depth tol = kGrazeTolerance sigma is missed. The
+  // first sign change is then bisected to adjacent doubles.
+  double sine_base_time(const Motion &p, double t_start, double &speed) const
+  {
+    const BaseDrive &d = cfg.drive;
+    const double k_bound = base_curvature_bound;
+    auto gap = [&](double t) {
+      const double tau = t - p.t;
+      return p.z - half_sigma + (p.vz - 0.5 * gravity * tau) * tau - d.position(t);
+    };
+    auto gap_rate = [&](double t) { return p.vz - gravity * (t - p.t) - d.velocity(t); };
+    const double ds_min = std::sqrt(8.0 * kGrazeTolerance * sigma / k_bound);
+    const double t_give_up = t_start + 1e4 * d.period();
+    double t = t_start, g = gap(t);
+    for (long step = 0; step < 100000000L; ++step) {
+      const double rate = gap_rate(t);
+      if (g <= 0.0) {
+        // Touching or (round-off) inside the base: a contact once approaching;
+        // while receding the gap can only grow for rate / K, so step that far
+        // (at least to the next double) until it opens or turns back: the
+        // contact is then never deeper than here.
+        if (rate < 0.0) {
+          speed = d.velocity(t);
+          return t;
+        }
+        t = std::max(t + rate / k_bound, std::nextafter(t, kInf));
+        if (t > t_give_up) return kInf;
+        g = gap(t);
+        continue;
+      }
+      const double safe = (rate + std::sqrt(rate * rate + 2.0 * k_bound * g)) / k_bound;
+      const double t_next = t + std::max(safe, ds_min);
+      if (t_next > t_give_up) return kInf;
+      const double g_next = gap(t_next);
+      if (g_next <= 0.0) {
+        double a = t, b = t_next;
+        for (;;) {    // bisect to adjacent doubles; b keeps g <= 0
+          const double m = a + 0.5 * (b - a);
+          if (m <= a || m >= b) break;
+          if (gap(m) > 0.0)
+            a = m;
+          else
+            b = m;
+        }
+        speed = d.velocity(b);
+        return b;
+      }
+      t = t_next;
+      g = g_next;
+    }
+    return kInf;
+  }
+
+  // Next cell crossing of a grain in its current cell, not before now.
+  void predict_crossing(int i, double now)
+  {
+    Grain &g = grains[i];
+    const Motion &p = motion[i];
+    double best = kInf;
+    int axis = -1, dir = 0;
+    const double pos[3] = {p.x, p.y, p.z}, vel[3] = {p.vx, p.vy, p.vz};
+    const int idx[3] = {g.ix, g.iy, g.iz};
+    const int linear_axes = periodic || gravity == 0.0 ? 3 : 2;
+    for (int k = 0; k < linear_axes; ++k) {
+      double t = kInf;
+      int d = 0;
+      if (vel[k] > 0.0 && (periodic || idx[k] < n[k] - 1)) {
+        t = p.t + (upper(k, idx[k]) - pos[k]) / vel[k];
+        d = 1;
+      } else if (vel[k] < 0.0 && (periodic || idx[k] > 0)) {
+        t = p.t + (lower(k, idx[k]) - pos[k]) / vel[k];
+        d = -1;
+      }
+      t = std::max(t, now);
+      if (t < best) {
+        best = t;
+        axis = k;
+        dir = d;
+      }
+    }
+    if (linear_axes == 2) {
+      // Parabola z(tau) = z + vz tau - g tau^2 / 2 against the layer bounds.
+      if (g.iz < n[2] - 1 && p.vz > 0.0 && !(g.last_axis == 2 && g.last_dir == -1)) {
+        const double cc = upper(2, g.iz) - p.z;
+        const double disc = p.vz * p.vz - 2.0 * gravity * cc;
+        if (disc > 0.0) {
+          const double t = p.t + 2.0 * cc / (p.vz + std::sqrt(disc));    // ascending root
+          if (t >= now && t < best) {
+            best = t;
+            axis = 2;
+            dir = 1;
+          }
+        }
+      }
+      if (g.iz > 0) {
+        const double cc = p.z - lower(2, g.iz);
+        const double disc = p.vz * p.vz + 2.0 * gravity * cc;
+        double t = now;    // disc < 0: below the bound already (round-off)
+        if (disc >= 0.0) {
+          const double root = std::sqrt(disc);
+          t = p.t + (p.vz >= 0.0 ? (p.vz + root) / gravity : 2.0 * cc / (root - p.vz));
+        }
+        t = std::max(t, now);
+        if (t < best) {
+          best = t;
+          axis = 2;
+          dir = -1;
+        }
+      }
+    }
+    g.cross_time = best;
+    g.cross_axis = static_cast<std::int8_t>(axis);
+    g.cross_dir = static_cast<std::int8_t>(dir);
+  }
+
+  // A boundary candidate replaces the current one only if strictly earlier.
+  void consider_boundary(Grain &p, double t, Kind kind)
+  {
+    if (t < p.coll_time) {
+      p.coll_time = t;
+      p.kind = kind;
+      p.partner = -1;
+    }
+  }
+
+  // Best pair candidate of grain i among the grains of some cells.
+  struct PairCandidate {
+    double time;
+    int partner;
+  };
+
+  // Candidates of grain i against the grains in the cells visited by
+  // for_cells (a for_neighbour_cells call), gathered into one list first.
+  // With the usual capacity of 8 each cell is copied whole, a fixed-size
+  // branch-free copy (the counts are unpredictable).
+  template <class ForCells> PairCandidate best_pair(int i, double now, ForCells for_cells)
+  {
+    const std::size_t room = 27 * static_cast<std::size_t>(slot_capacity) + 8;
+    if (candidates.size() < room) candidates.resize(room);
+    int *buffer = candidates.data();
+    int count = 0;
+    const int *slots = cell_slots.data();
+    const std::uint16_t *counts = cell_count.data();
+    if (slot_capacity == 8) {
+      for_cells([&](int cell) {
+        __builtin_memcpy(buffer + count, slots + 8 * static_cast<std::size_t>(cell),
+                         8 * sizeof(int));
+        count += counts[cell];
+      });
+    } else {
+      const std::size_t capacity = slot_capacity;
+      for_cells([&](int cell) {
+        const int *first = slots + capacity * cell;
+        for (int k = 0; k < counts[cell]; ++k) buffer[count++] = first[k];
+      });
+    }
+    return periodic ? best_of<true>(i, buffer, count, now) : best_of<false>(i, buffer, count, now);
+  }
+
+  // Minimum with ties to the lower index. Most candidates never meet
+  // (infinity), so the branch is rarely taken.
+  static void keep_best(double t, int j, double &best_time, int &best_partner)
+  {
+    if (t <= best_time && (t < best_time || j < best_partner)) {
+      best_time = t;
+      best_partner = j;
+    }
+  }
+
+#if defined(__SSE2__)
+  // pair_time for two partners at once, lane by lane the same operations
+  // (and so the same bits) as the scalar version.
+  template <bool Periodic>
+  __m128d pair_times(const Motion &a, const Motion &b0, const Motion &b1, double now) const
+  {
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d at = _mm_set1_pd(a.t), bt = _mm_set_pd(b1.t, b0.t);
+    const __m128d tm = _mm_max_pd(at, bt);
+    const __m128d da = _mm_sub_pd(tm, at), db = _mm_sub_pd(tm, bt);
+    auto moved = [](double x, double v, __m128d dt) {
+      return _mm_add_pd(_mm_set1_pd(x), _mm_mul_pd(_mm_set1_pd(v), dt));
+    };
+    auto moved2 = [](double x0, double x1, double v0, double v1, __m128d dt) {
+      return _mm_add_pd(_mm_set_pd(x1, x0), _mm_mul_pd(_mm_set_pd(v1, v0), dt));
+    };
+    __m128d dx = _mm_sub_pd(moved2(b0.x, b1.x, b0.vx, b1.vx, db), moved(a.x, a.vx, da));
+    __m128d dy = _mm_sub_pd(moved2(b0.y, b1.y, b0.vy, b1.vy, db), moved(a.y, a.vy, da));
+    __m128d dz, dvz;
+    const __m128d bvz = _mm_set_pd(b1.vz, b0.vz), avz = _mm_set1_pd(a.vz);
+    if (Periodic) {
+      dz = _mm_sub_pd(moved2(b0.z, b1.z, b0.vz, b1.vz, db), moved(a.z, a.vz, da));
+      dvz = _mm_sub_pd(bvz, avz);
+    } else {
+      const __m128d half_g = _mm_set1_pd(0.5 * gravity), g = _mm_set1_pd(gravity);
+      const __m128d zb = _mm_add_pd(_mm_set_pd(b1.z, b0.z),
+                                    _mm_mul_pd(_mm_sub_pd(bvz, _mm_mul_pd(half_g, db)), db));
+      const __m128d za =
+          _mm_add_pd(_mm_set1_pd(a.z), _mm_mul_pd(_mm_sub_pd(avz, _mm_mul_pd(half_g, da)), da));
+      dz = _mm_sub_pd(zb, za);
+      dvz = _mm_sub_pd(_mm_sub_pd(bvz, _mm_mul_pd(g, db)), _mm_sub_pd(avz, _mm_mul_pd(g, da)));
+    }
+    const __m128d dvx = _mm_sub_pd(_mm_set_pd(b1.vx, b0.vx), _mm_set1_pd(a.vx));
+    const __m128d dvy = _mm_sub_pd(_mm_set_pd(b1.vy, b0.vy), _mm_set1_pd(a.vy));
+    if (Periodic) {
+      // round_nearest lane by lane.
+      auto image = [](__m128d d, double length, double inverse) {
+        const __m128d shift = _mm_set1_pd(kRoundingShift);
+        const __m128d q = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(d, _mm_set1_pd(inverse)), shift), shift);
+        return _mm_sub_pd(d, _mm_mul_pd(_mm_set1_pd(length), q));
+      };
+      dx = image(dx, box[0], inv_box[0]);
+      dy = image(dy, box[1], inv_box[1]);
+      dz = image(dz, box[2], inv_box[2]);
+    }
+    auto dot = [](__m128d x0, __m128d y0, __m128d z0, __m128d x1, __m128d y1, __m128d z1) {
+      return _mm_add_pd(_mm_add_pd(_mm_mul_pd(x0, x1), _mm_mul_pd(y0, y1)), _mm_mul_pd(z0, z1));
+    };
+    const __m128d bb = dot(dx, dy, dz, dvx, dvy, dvz);
+    const __m128d cc = _mm_sub_pd(dot(dx, dy, dz, dx, dy, dz), _mm_set1_pd(sigma2));
+    const __m128d aa = dot(dvx, dvy, dvz, dvx, dvy, dvz);
+    const __m128d disc = _mm_sub_pd(_mm_mul_pd(bb, bb), _mm_mul_pd(aa, cc));
+    const __m128d root = _mm_sqrt_pd(_mm_max_pd(disc, zero));
+    const __m128d tau = _mm_max_pd(_mm_div_pd(cc, _mm_sub_pd(root, bb)), zero);
+    const __m128d t = _mm_max_pd(_mm_add_pd(tm, tau), _mm_set1_pd(now));
+    const __m128d valid = _mm_and_pd(_mm_cmplt_pd(bb, zero), _mm_cmpge_pd(disc, zero));
+    return _mm_or_pd(_mm_and_pd(valid, t), _mm_andnot_pd(valid, _mm_set1_pd(kInf)));
+  }
+#endif
+
+  // The candidates two at a time where SSE2 is available; an odd count is
+  // padded with grain i itself, which never meets itself (bb = 0).
+  template <bool Periodic> PairCandidate best_of(int i, int *buffer, int count, double now) const
+  {
+    const Motion mi = motion[i];
+    double best_time = kInf;
+    int best_partner = -1;
+#if defined(__SSE2__)
+    if (count & 1) buffer[count++] = i;
+    for (int k = 0; k < count; k += 2) {
+      const int j0 = buffer[k], j1 = buffer[k + 1];
+      const __m128d t = pair_times<Periodic>(mi, motion[j0], motion[j1], now);
+      keep_best(_mm_cvtsd_f64(t), j0, best_time, best_partner);
+      keep_best(_mm_cvtsd_f64(_mm_unpackhi_pd(t, t)), j1, best_time, best_partner);
+    }
+#else
+    for (int k = 0; k < count; ++k)
+      keep_best(pair_time<Periodic>(mi, motion[buffer[k]], now), buffer[k], best_time,
+                best_partner);
+#endif
+    return {best_time, best_partner};
+  }
+
+  // Replaces the collision candidate of grain p by a better pair candidate.
+  void take_pair(Grain &p, const PairCandidate &best)
+  {
+    if (best.partner < 0) return;
+    if (best.time < p.coll_time ||
+        (best.time == p.coll_time && p.kind == Kind::Pair && best.partner < p.partner)) {
+      p.coll_time = best.time;
+      p.kind = Kind::Pair;
+      p.partner = best.partner;
+      p.partner_collisions = motion[best.partner].collisions;
+    }
+  }
+
+  void predict_boundaries(int i, double now, bool walls, bool base, bool lid)
+  {
+    if (periodic) return;
+    Grain &p = grains[i];
+    const Motion &m = motion[i];
+    const std::uint8_t flags = column_flags[p.iy * n[0] + p.ix];
+    if (walls && (flags & kNearInner)) consider_boundary(p, inner_time(m, now), Kind::Inner);
+    if (walls && (flags & kNearOuter)) consider_boundary(p, outer_time(m, now), Kind::Outer);
+    if (lid && layer_near_lid[p.iz]) consider_boundary(p, lid_time(m, now), Kind::Lid);
+    if (base && p.iz == 0) {
+      double speed = 0.0;
+      const double t = base_time(m, now, speed);
+      if (t < p.coll_time) {
+        p.coll_time = t;
+        p.kind = Kind::Base;
+        p.partner = -1;
+        p.base_speed = speed;
+      }
+    }
+  }
+
+  // Best collision candidate from scratch (the crossing is kept).
+  void predict_collisions(int i, double now)
+  {
+    Grain &p = grains[i];
+    p.coll_time = kInf;
+    p.kind = Kind::None;
+    p.partner = -1;
+    take_pair(p, best_pair(i, now, [&](auto visit) { for_neighbour_cells(p, -1, 0, visit); }));
+    predict_boundaries(i, now, true, true, true);
+  }
+
+  void schedule(int i)
+  {
+    const Grain &p = grains[i];
+    heap.set(i, std::min(p.coll_time, p.cross_time));
+  }
+
+  // ----------------------------------------------------------- processing --
+
+  bool tc_elastic(const Grain &p, double t) const
+  {
+    return tc > 0.0 && t - p.t_last_collision < tc;
+  }
+
+  void note_overlap(double overlap)
+  {
+    const double relative = overlap / sigma;
+    if (relative > max_overlap) max_overlap = relative;
+  }
+
+  // After its velocity changed: wrap, new cell, new crossing.
+  void after_collision(int i, double t)
+  {
+    Motion &p = motion[i];
+    ++p.collisions;
+    grains[i].t_last_collision = t;
+    if (periodic) {
+      p.x = wrap_coordinate(p.x, box[0]);
+      p.y = wrap_coordinate(p.y, box[1]);
+      p.z = wrap_coordinate(p.z, box[2]);
+    }
+    unlink(i);
+    assign_cell_from_state(i);
+    link(i);
+  }
+
+  void collide_pair(int ia, int ib, double t)
+  {
+    if (ia > ib) std::swap(ia, ib);
+    Motion &a = motion[ia], &b = motion[ib];
+    advance(a, t);
+    advance(b, t);
+    double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+    if (periodic) {
+      dx = minimum_image(dx, box[0], inv_box[0]);
+      dy = minimum_image(dy, box[1], inv_box[1]);
+      dz = minimum_image(dz, box[2], inv_box[2]);
+    }
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    note_overlap(sigma - r);
+    const double nx = dx / r, ny = dy / r, nz = dz / r;
+    const double approach = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny + (a.vz - b.vz) * nz;
+    double e = cfg.e_grain;
+    if (tc_elastic(grains[ia], t) || tc_elastic(grains[ib], t)) {
+      if (e != 1.0) ++tallies.tc_elastic;
+      e = 1.0;
+    }
+    if (approach > 0.0) {
+      const double j = 0.5 * (1.0 + e) * approach;
+      a.vx -= j * nx;
+      a.vy -= j * ny;
+      a.vz -= j * nz;
+      b.vx += j * nx;
+      b.vy += j * ny;
+      b.vz += j * nz;
+      tallies.dissipated_grain += 0.25 * mass * (1.0 - e * e) * approach * approach;
+      tallies.grain_virial += mass * j * r;
+    }
+    ++tallies.grain_collisions;
+    after_collision(ia, t);
+    after_collision(ib, t);
+    predict_collisions(ia, t);
+    predict_collisions(ib, t);
+    schedule(ia);
+    schedule(ib);
+  }
+
+  // Reflects the velocity component along the unit normal (nx, ny, nz)
+  // pointing from the boundary into the domain, in the frame of a boundary
+  // moving at boundary_speed along that normal, leaving the grain separating
+  // at least at floor_speed. Returns the dissipated energy.
+  double reflect(Motion &p, double nx, double ny, double nz, double boundary_speed, double e,
+                 double floor_speed)
+  {
+    const double u = p.vx * nx + p.vy * ny + p.vz * nz - boundary_speed;    // < 0: approaching
+    double u_after = -e * u;
+    if (u_after < floor_speed) u_after = floor_speed;
+    const double dv = u_after - u;
+    p.vx += dv * nx;
+    p.vy += dv * ny;
+    p.vz += dv * nz;
+    return 0.5 * mass * (u * u - u_after * u_after);
+  }
+
+  void collide_boundary(int i, double t)
+  {
+    const Grain &g = grains[i];
+    Motion &p = motion[i];
+    advance(p, t);
+    const bool elastic = tc_elastic(g, t);
+    auto restitution = [&](double e) {
+      if (elastic && e != 1.0) ++tallies.tc_elastic;
+      return elastic ? 1.0 : e;
+    };
+    switch (g.kind) {
+    case Kind::Inner:
+    case Kind::Outer: {
+      const double r = std::hypot(p.x, p.y);
+      const double sign = g.kind == Kind::Inner ? 1.0 : -1.0;    // normal into the annulus
+      const double nx = r > 0.0 ? sign * p.x / r : 1.0, ny = r > 0.0 ? sign * p.y / r : 0.0;
+      // A grain left on the wall by round-off (up to ~1e-16 R outside) must
+      // come back in along its chord: a floor on the normal speed of 1e-7 of
+      // the tangential one (1e-14 of the energy) guarantees that, even for
+      // e = 0.
+      const double normal = p.vx * nx + p.vy * ny;
+      const double tangential =
+          std::sqrt(std::max(p.vx * p.vx + p.vy * p.vy - normal * normal, 0.0));
+      const double floor_speed = std::max(min_separation_speed, 1e-7 * tangential);
+      if (g.kind == Kind::Inner) {
+        note_overlap(inner_contact - r);
+        tallies.dissipated_inner +=
+            reflect(p, nx, ny, 0.0, 0.0, restitution(cfg.e_inner), floor_speed);
+        ++tallies.inner_collisions;
+      } else {
+        note_overlap(r - outer_contact);
+        tallies.dissipated_outer +=
+            reflect(p, nx, ny, 0.0, 0.0, restitution(cfg.e_outer), floor_speed);
+        ++tallies.outer_collisions;
+      }
+      break;
+    }
+    case Kind::Lid:
+      note_overlap(p.z - lid_contact);
+      tallies.dissipated_lid +=
+          reflect(p, 0.0, 0.0, -1.0, 0.0, restitution(cfg.e_lid), min_separation_speed);
+      ++tallies.lid_collisions;
+      break;
+    case Kind::Base: {
+      const double depth = base_height(t) + half_sigma - p.z;
+      note_overlap(depth);
+      // A grain left inside the base by round-off must get out before the
+      // base (or gravity) catches it again: twice the escape speed from that
+      // depth against the largest relative acceleration.
+      const double escape = 2.0 * std::sqrt(2.0 * base_acceleration_bound * std::max(depth, 0.0));
+      const double ke_before = 0.5 * mass * p.vz * p.vz;
+      const double lost = reflect(p, 0.0, 0.0, 1.0, g.base_speed, restitution(cfg.e_base),
+                                  std::max(min_separation_speed, escape));
+      tallies.dissipated_base += lost;
+      tallies.work_base += 0.5 * mass * p.vz * p.vz - ke_before + lost;
+      ++tallies.base_collisions;
+      break;
+    }
+    default:
+      break;
+    }
+    after_collision(i, t);
+    predict_collisions(i, t);
+    schedule(i);
+  }
+
+  void cross_cell(int i, double t)
+  {
+    Grain &p = grains[i];
+    const int axis = p.cross_axis, dir = p.cross_dir;
+    const bool was_base = p.iz == 0;
+    const std::uint8_t old_flags = periodic ? 0 : column_flags[p.iy * n[0] + p.ix];
+    const bool was_lid = !periodic && layer_near_lid[p.iz];
+    unlink(i);
+    int *idx[3] = {&p.ix, &p.iy, &p.iz};
+    *idx[axis] += dir;
+    update_cell_index(p);
+    link(i);
+    p.last_axis = static_cast<std::int8_t>(axis);
+    p.last_dir = static_cast<std::int8_t>(dir);
+    predict_crossing(i, t);
+    ++tallies.cell_crossings;
+
+    // Only the plane of cells that just became neighbours is new.
+    const int wrapped[3] = {p.cx, p.cy, p.cz};
+    int plane = wrapped[axis] + dir;
+    if (periodic) plane = wrap_index(plane, n[axis]);
+    if (plane >= 0 && plane < n[axis]) {
+      take_pair(p,
+                best_pair(i, t, [&](auto visit) { for_neighbour_cells(p, axis, plane, visit); }));
+    }
+    if (!periodic) {
+      const std::uint8_t flags = column_flags[p.iy * n[0] + p.ix];
+      const bool new_walls = (flags & ~old_flags) != 0;
+      const bool new_base = p.iz == 0 && !was_base;
+      const bool new_lid = layer_near_lid[p.iz] && !was_lid;
+      if (new_walls || new_base || new_lid) predict_boundaries(i, t, new_walls, new_base, new_lid);
+    }
+    schedule(i);
+  }
+
+  // Replays the crossings a grain made since its last collision up to time,
+  // reproducing the cells of the run that wrote a snapshot.
+  void replay_crossings(int i)
+  {
+    Grain &p = grains[i];
+    while (p.cross_time < time) {
+      int *idx[3] = {&p.ix, &p.iy, &p.iz};
+      *idx[p.cross_axis] += p.cross_dir;
+      p.last_axis = p.cross_axis;
+      p.last_dir = p.cross_dir;
+      update_cell_index(p);
+      predict_crossing(i, p.cross_time);
+    }
+  }
+
+  // ------------------------------------------------------------ start-up --
+
+  void load(const std::vector<ParticleState> &states, bool keep_clocks)
+  {
+    validate_config();
+    derive_constants();
+    require(!states.empty(), "no particles");
+    require(states.size() < static_cast<std::size_t>(std::numeric_limits<int>::max()),
+            "too many particles");
+    grains.resize(states.size());
+    motion.resize(states.size());
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const ParticleState &s = states[i];
+      Grain &p = grains[i];
+      Motion &m = motion[i];
+      const double values[] = {s.x, s.y, s.z, s.vx, s.vy, s.vz};
+      for (double v : values)
+        if (!std::isfinite(v)) fail(particle_message(i, "non-finite position or velocity"));
+      m.x = s.x;
+      m.y = s.y;
+      m.z = s.z;
+      m.vx = s.vx;
+      m.vy = s.vy;
+      m.vz = s.vz;
+      m.t = keep_clocks ? s.t_local : time;
+      if (!(std::isfinite(m.t) && m.t <= time))
+        fail(particle_message(i, "local clock after the snapshot time"));
+      m.collisions = s.collisions;
+      p.t_last_collision = s.t_last_collision;
+      p.coll_time = kInf;
+      p.kind = Kind::None;
+      p.partner = -1;
+      p.partner_collisions = 0;
+      p.base_speed = 0.0;
+    }
+    std::vector<ParticleState> now(states.size());
+    for (std::size_t i = 0; i < states.size(); ++i) now[i] = state_at(static_cast<int>(i), time);
+    check_domain(now);
+    build_grid(now);
+    build_neighbour_tables();
+    for (std::size_t i = 0; i < grains.size(); ++i) {
+      assign_cell_from_state(static_cast<int>(i));
+      replay_crossings(static_cast<int>(i));
+      link(static_cast<int>(i));
+    }
+    check_overlaps(now);
+    heap.reset(static_cast<int>(grains.size()));
+    for (std::size_t i = 0; i < grains.size(); ++i) {
+      predict_collisions(static_cast<int>(i), time);
+      schedule(static_cast<int>(i));
+    }
+  }
+
+  // Throws naming grain i, its position and the problem.
+  [[noreturn]] static void reject(std::size_t i, double x, double y, double z, const char *problem)
+  {
+    std::ostringstream what;
+    what << "at (" << x << ", " << y << ", " << z << ") " << problem;
+    fail(particle_message(i, what.str()));
+  }
+
+  void check_domain(const std::vector<ParticleState> &now) const
+  {
+    const double tol = kInputTolerance * sigma;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      if (periodic) {
+        // The stored positions (wrapped at every collision), not the
+        // extrapolated ones, which state_at wraps.
+        const Motion &m = motion[i];
+        const double c[3] = {m.x, m.y, m.z};
+        for (int k = 0; k < 3; ++k)
+          if (!(c[k] >= 0.0 && c[k] < box[k]))
+            reject(i, m.x, m.y, m.z, "lies outside the periodic box");
+        continue;
+      }
+      const ParticleState &s = now[i];
+      const double r = std::hypot(s.x, s.y);
+      if (!(r <= outer_contact + tol))
+        reject(i, s.x, s.y, s.z, "overlaps or lies outside the outer wall");
+      if (has_inner && !(r >= inner_contact - tol))
+        reject(i, s.x, s.y, s.z, "overlaps or lies inside the inner wall");
+      if (!(s.z - half_sigma >= base_height(time) - tol))
+        reject(i, s.x, s.y, s.z, "overlaps or lies below the base");
+      if (has_lid && !(s.z <= lid_contact + tol))
+        reject(i, s.x, s.y, s.z, "overlaps or lies above the lid");
+    }
+  }
+
+  void check_overlaps(const std::vector<ParticleState> &now) const
+  {
+    const double limit = sigma2 * (1.0 - kInputTolerance) * (1.0 - kInputTolerance);
+    for (std::size_t i = 0; i < grains.size(); ++i) {
+      const Grain &p = grains[i];
+      for_neighbour_cells(p, -1, 0, [&](int cell) {
+        for (int k = 0; k < cell_count[cell]; ++k) {
+          const int j = cell_begin(cell)[k];
+          if (static_cast<std::size_t>(j) <= i) continue;
+          double d[3] = {now[j].x - now[i].x, now[j].y - now[i].y, now[j].z - now[i].z};
+          if (periodic)
+            for (int k = 0; k < 3; ++k) d[k] = minimum_image(d[k], box[k], inv_box[k]);
+          const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          if (r2 < limit) {
+            std::ostringstream what;
+            what << "overlaps particle " << j << " (distance " << std::sqrt(r2) << ", diameter "
+                 << sigma << ")";
+            fail(particle_message(i, what.str()));
+          }
+        }
+      });
+    }
+  }
+
+  bool run_until(double t_end, std::uint64_t max_events)
+  {
+    std::uint64_t done = 0;
+    for (;;) {
+      const double t = heap.top_time();
+      if (!(t < t_end)) break;
+      if (done >= max_events) return false;
+      const int i = heap.top();
+      Grain &p = grains[i];
+      time = t;
+      if (p.coll_time <= p.cross_time) {
+        if (p.kind == Kind::Pair && motion[p.partner].collisions != p.partner_collisions) {
+          predict_collisions(i, t);    // stale: the partner has collided since
+          schedule(i);
+          continue;
+        }
+        if (p.kind == Kind::Pair)
+          collide_pair(i, p.partner, t);
+        else
+          collide_boundary(i, t);
+      } else {
+        cross_cell(i, t);
+      }
+      ++tallies.events;
+      ++done;
+    }
+    if (t_end > time) time = t_end;
+    return true;
+  }
+};
+
+// ------------------------------------------------------------------ Engine --
+
+Engine::Engine(const EngineConfig &config, const std::vector<ParticleState> &initial, double t0) :
+    impl_(std::make_unique<Impl>())
+{
+  require(std::isfinite(t0), "t0 must be finite");
+  impl_->cfg = config;
+  impl_->time = t0;
+  impl_->load(initial, false);
+}
+
+Engine::Engine(const EngineConfig &config, const Snapshot &snapshot) :
+    impl_(std::make_unique<Impl>())
+{
+  require(std::isfinite(snapshot.time), "snapshot time must be finite");
+  impl_->cfg = config;
+  impl_->time = snapshot.time;
+  impl_->tallies = snapshot.tallies;
+  impl_->max_overlap = snapshot.max_overlap_seen;
+  impl_->load(snapshot.particles, true);
+}
+
+Engine::~Engine() = default;
+
+bool Engine::run_until(double t_end, std::uint64_t max_events)
+{
+  return impl_->run_until(t_end, max_events);
+}
+
+double Engine::time() const
+{
+  return impl_->time;
+}
+const EngineConfig &Engine::config() const
+{
+  return impl_->cfg;
+}
+const Tallies &Engine::tallies() const
+{
+  return impl_->tallies;
+}
+std::size_t Engine::size() const
+{
+  return impl_->grains.size();
+}
+
+std::vector<ParticleState> Engine::state_now() const
+{
+  std::vector<ParticleState> out(impl_->grains.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = impl_->state_at(static_cast<int>(i), impl_->time);
+  return out;
+}
+
+Snapshot Engine::snapshot() const
+{
+  Snapshot s;
+  s.time = impl_->time;
+  s.tallies = impl_->tallies;
+  s.max_overlap_seen = impl_->max_overlap;
+  s.particles.resize(impl_->grains.size());
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const Motion &p = impl_->motion[i];
+    ParticleState &q = s.particles[i];
+    q.x = p.x;
+    q.y = p.y;
+    q.z = p.z;
+    q.vx = p.vx;
+    q.vy = p.vy;
+    q.vz = p.vz;
+    q.t_local = p.t;
+    q.t_last_collision = impl_->grains[i].t_last_collision;
+    q.collisions = p.collisions;
+  }
+  return s;
+}
+
+double Engine::kinetic_energy() const
+{
+  double sum = 0.0;
+  for (const Motion &p : impl_->motion) {
+    const double vz = p.vz - impl_->gravity * (impl_->time - p.t);
+    sum += p.vx * p.vx + p.vy * p.vy + vz * vz;
+  }
+  return 0.5 * impl_->mass * sum;
+}
+
+double Engine::potential_energy() const
+{
+  if (impl_->gravity == 0.0) return 0.0;
+  double sum = 0.0;
+  for (const Motion &p : impl_->motion) {
+    const double dt = impl_->time - p.t;
+    sum += p.z + (p.vz - 0.5 * impl_->gravity * dt) * dt;
+  }
+  return impl_->mass * impl_->gravity * sum;
+}
+
+double Engine::max_overlap_seen() const
+{
+  return impl_->max_overlap;
+}
+
+// Luding & McNamara (1998) read t_c as the duration of a real contact: a
+// collision is elastic when a partner collided less than t_c ago, which stops
+// inelastic collapse, and the results do not depend on t_c once t_c is small
+// against the time between collisions. We take t_c = 1e-5 s for the reference
+// 5 mm glass beads (of the order of their contact duration, tens of
+// microseconds), scaled as sqrt(sigma/g) so that it is the same in any units:
+// t_c = 4.43e-4 sqrt(sigma/g). A periodic box has no gravity and hence no
+// intrinsic time scale: the default there is 0 (off); set tc explicitly.
+double Engine::default_tc(const EngineConfig &config)
+{
+  if (config.domain == Domain::PeriodicBox || !(config.gravity > 0.0) || !(config.diameter > 0.0))
+    return 0.0;
+  return 4.43e-4 * std::sqrt(config.diameter / config.gravity);
+}
+
+}    // namespace annulus::edmd

@@ -1,0 +1,125 @@
+// The reference event-driven engine for smooth inelastic hard spheres in the
+// vibrated annulus (PHYSICS.md sections 3, 4 and 7): the interface shared by
+// the engine (tests/edmd/engine) and its front end (tests/edmd/app).
+// Units are those of the caller (SI in scene files); gravity is along -z.
+#ifndef ANNULUS_EDMD_ENGINE_H
+#define ANNULUS_EDMD_ENGINE_H
+
+#include "annulus_drive.h"
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace annulus::edmd {
+
+enum class Domain {
+  Annulus,       // coaxial walls about the z axis through (0, 0), driven base, optional lid
+  PeriodicBox    // bulk tests: periodic box [0, L)^3, no walls, no base
+};
+
+struct EngineConfig {
+  Domain domain = Domain::Annulus;
+  double diameter = 0.005;    // sigma (monodisperse)
+  double mass = 1.874e-4;
+  double gravity = 9.81;    // along -z; must be 0 in a periodic box
+
+  // Annulus
+  double inner_radius = 0.0175;    // 0: no inner wall
+  double outer_radius = 0.0725;
+  BaseDrive drive;    // base height z_b(t); amplitude 0 = static base
+  double lid_height = std::numeric_limits<double>::infinity();    // infinite: no lid
+  // Idealised base of zero amplitude (PHYSICS.md 7, "zero amplitude sawtooth"):
+  // the base stays at drive.mean_height() but an impact at time t sees the
+  // base velocity drive.velocity(t) (e.g. the constant speed of a ramp).
+  bool flat_base = false;
+
+  // Periodic box edge lengths
+  double box[3] = {1.0, 1.0, 1.0};
+
+  // Restitution coefficients (values above 1 accepted at the boundaries).
+  double e_grain = 0.91, e_base = 0.91, e_inner = 0.79, e_outer = 0.79, e_lid = 1.0;
+
+  // TC model: a collision is elastic when either partner (a boundary never
+  // counts as a partner) collided less than tc ago. 0 disables it.
+  double tc = 0.0;    // the engine documents and applies its default when negative
+};
+
+// Per-particle state. Positions are stored at the particle's local time
+// t_local (a particle is advanced only when an event touches it).
+struct ParticleState {
+  double x, y, z, vx, vy, vz;
+  double t_local = 0.0;
+  double t_last_collision = -std::numeric_limits<double>::infinity();
+  std::uint64_t collisions = 0;
+};
+
+struct Tallies {
+  std::uint64_t events = 0;    // every processed event, cell crossings included
+  std::uint64_t grain_collisions = 0;
+  std::uint64_t base_collisions = 0, inner_collisions = 0, outer_collisions = 0, lid_collisions = 0;
+  std::uint64_t cell_crossings = 0;
+  std::uint64_t tc_elastic = 0;    // collisions made elastic by the TC model
+  double work_base = 0.0;          // energy given to the grains by the base
+  // Kinetic energy lost (negative when a restitution above 1 injects it)
+  double dissipated_grain = 0.0, dissipated_base = 0.0, dissipated_inner = 0.0,
+         dissipated_outer = 0.0, dissipated_lid = 0.0;
+  // Sum over grain collisions of r_ij . dp_j (= sigma times the impulse): the
+  // collisional virial, p V = N T + grain_virial / (3 elapsed time).
+  double grain_virial = 0.0;
+};
+
+// The whole state needed for a bitwise-identical continuation.
+struct Snapshot {
+  double time = 0.0;
+  std::vector<ParticleState> particles;
+  Tallies tallies;
+  double max_overlap_seen = 0.0;    // in sigma, carried over by a restart
+};
+
+class Engine {
+ public:
+  // Throws std::invalid_argument with a message naming the particle (index)
+  // when the configuration is invalid or a grain overlaps another grain, a
+  // wall, the base or the lid, or lies outside the domain.
+  // The initial positions and velocities are taken at t0 (their t_local is
+  // ignored); a snapshot's particles keep their own local clocks.
+  Engine(const EngineConfig &config, const std::vector<ParticleState> &initial, double t0 = 0.0);
+  Engine(const EngineConfig &config, const Snapshot &snapshot);
+  ~Engine();
+  Engine(const Engine &) = delete;
+  Engine &operator=(const Engine &) = delete;
+
+  // Processes every event before t_end, then sets time() = t_end (particles
+  // keep their local clocks). Returns false if max_events was reached first;
+  // time() is then the time of the last processed event.
+  bool run_until(double t_end, std::uint64_t max_events = UINT64_MAX);
+
+  double time() const;
+  const EngineConfig &config() const;
+  const Tallies &tallies() const;
+  std::size_t size() const;
+  // Position and velocity of every particle at time() (no state change).
+  // ParticleState::t_local of the result is time().
+  std::vector<ParticleState> state_now() const;
+  Snapshot snapshot() const;
+
+  double kinetic_energy() const;      // at time()
+  double potential_energy() const;    // m g z summed, at time()
+  // Largest overlap (in units of sigma) seen at any processed event.
+  double max_overlap_seen() const;
+  // TC default used when EngineConfig::tc < 0: in the annulus
+  // 4.43e-4 sqrt(sigma / g), i.e. 1e-5 s for the 5 mm reference beads (of the
+  // order of a real contact's duration, Luding & McNamara 1998); 0 (off) in
+  // the periodic box, which has no time scale of its own.
+  static double default_tc(const EngineConfig &config);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}    // namespace annulus::edmd
+
+#endif
