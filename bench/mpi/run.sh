@@ -16,7 +16,8 @@ lmp="$build/lmp-annulus"
 repeats="${BENCH_REPEATS:-3}"
 out="${BENCH_OUT:-$(mktemp -d "${TMPDIR:-/tmp}/annulus-mpi.XXXXXX")}"
 mkdir -p "$out"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1
+# No yield_when_idle: it costs message latency (tens of us per exchange).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd "$here"
 if [[ ! -f "$out/settled.data" ]]; then
   echo "settling the bed (log $out/settle.log)" >&2
@@ -27,7 +28,7 @@ for round in $(seq 1 "$repeats"); do
   for v in "${variants[@]}"; do
     read -r np balance <<<"$v"
     log="$out/timed-np$np-$balance-$round.log"
-    mpirun -np "$np" --bind-to none "$lmp" -var data "$out/settled.data" -var steps "$steps" \
+    mpirun -np "$np" --bind-to core "$lmp" -var data "$out/settled.data" -var steps "$steps" \
       -var balance "$balance" -in in.timed -log "$log" -screen none
     echo "round $round np $np balance $balance: $(grep '^Loop time' "$log")" >&2
   done

@@ -36,8 +36,17 @@ def main():
     p.add_argument("--reference", default="{periods: 1000}")
     p.add_argument("--equilibration", default="{periods: 100}")
     p.add_argument("--block", default="50")
+    p.add_argument("--replot", action="store_true",
+                   help="redraw the table and the plot from DIR/points.json without running")
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
+    points = os.path.join(args.out, "points.json")
+    if args.replot:
+        with open(points) as f:
+            rows = json.load(f)
+        write_table(args, rows)
+        plot(args, rows)
+        return 0
     common = ["--set", f"run.equilibration={args.equilibration}",
               "--set", f"run.averaging={args.averaging}", "--set", f"binning.block={args.block}",
               "--set", "binning.dr=1", "--set", "binning.dz=1",
@@ -68,8 +77,11 @@ def main():
                   f"(noise {row['eta_z_noise']:.2g}), T_z(z) {row['T_z']:.3g} "
                   f"(noise {row['T_z_noise']:.2g}), {row['soft_time']:.3g} s per simulated s",
                   flush=True)
+    with open(points, "w") as f:
+        json.dump(rows, f, indent=1)
     write_table(args, rows)
     plot(args, rows)
+    return 0
 
 
 def z_score(report, term):
@@ -117,8 +129,11 @@ def plot(args, rows):
         for r in pts:
             ax.annotate(f"{r['steps']:g}", (r["soft_time"], max(r["eta_z"], r["T_z"])),
                         fontsize=7, xytext=(3, 3), textcoords="offset points")
+    noise = sorted(max(r["eta_z_noise"], r["T_z_noise"]) for r in good)[len(good) // 2]
+    ax.axhline(noise, color="grey", ls="--", lw=1,
+               label=f"noise level of the differences (median {noise:.2g})")
     ax.plot([good[0]["hard_time"]], [max(good[0]["eta_z_noise"], good[0]["T_z_noise"])], "k*",
-            ms=12, label="reference engine (its noise level)")
+            ms=12, label="reference engine (at the noise level)")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall time per simulated second [s]")
@@ -126,7 +141,8 @@ def plot(args, rows):
     ax.set_title(f"{os.path.basename(args.scene)}: soft spheres against hard spheres\n"
                  "(labels: steps per contact)", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.12), ncol=3,
+              frameon=False)
     fig.savefig(os.path.join(args.out, "error_vs_runtime.png"), dpi=120)
 
 
