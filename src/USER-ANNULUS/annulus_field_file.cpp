@@ -92,6 +92,9 @@ namespace {
                  roll_class_name(r.roll_class), static_cast<int>(r.roll_class),
                  r.strength * k.stream, r.strength_error * k.stream, r.upflow_radius * k.length,
                  r.significance);
+    if (std::isfinite(s.roll_z_min))
+      std::fprintf(fp, "# roll rows: z from %.6g (above the base's stroke)\n",
+                   s.roll_z_min * k.length);
     for (const RollCell *c : {&r.positive, &r.negative})
       std::fprintf(fp, "# %s cell: psi %.6g error %.6g r %.6g z %.6g significant %d\n",
                    c == &r.positive ? "positive" : "negative", c->psi * k.stream,
@@ -124,9 +127,10 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
   a.psi = stream_function(grid, jz);
   if (acc.complete_blocks() >= 1)
     a.psi.error = stream_function(grid, acc.block_number_flux(COMP_Z)).error;
-  std::vector<bool> reliable(grid.nbins());
-  for (int b = 0; b < grid.nbins(); b++) reliable[b] = a.bins[b].reliable;
-  a.rolls = classify_rolls(grid, a.psi, jz, settings.significance, reliable);
+  std::vector<bool> usable(grid.nbins());
+  for (int b = 0; b < grid.nbins(); b++)
+    usable[b] = a.bins[b].reliable && grid.z_centre(b / grid.nr()) >= settings.roll_z_min;
+  a.rolls = classify_rolls(grid, a.psi, jz, settings.significance, usable);
   a.eta_profile = packing_fraction_profile(acc);
   const double lo = settings.band_lo, hi = settings.band_hi;
   a.temperature_profiles[0] = temperature_profile(acc, COMP_X, false, lo, hi);

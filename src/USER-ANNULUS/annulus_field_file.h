@@ -13,6 +13,7 @@
 #include "annulus_fields.h"
 #include "annulus_rolls.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct FieldFileSettings {
   int samples_per_block = 1;
   double min_weight = 10.0;     // reliability threshold (grains over the window)
   double significance = 5.0;    // of the roll classifier
+  // Rows whose centre lies below this height (box units) do not enter the
+  // roll classification: the layer the moving base sweeps and the grains
+  // touching it, whose flux the base drives directly (its highest position
+  // plus one grain diameter). -inf: every row.
+  double roll_z_min = -std::numeric_limits<double>::infinity();
   // Eq. (5): with inner-wall restitution e_iw the outer one of equal
   // dissipation; reported when inner_restitution > 0.
   double inner_restitution = 0.0, outer_restitution = 0.0;

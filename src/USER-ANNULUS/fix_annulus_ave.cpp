@@ -10,6 +10,7 @@
 #include "comm.h"
 #include "compute_annulus_bin.h"
 #include "error.h"
+#include "fix_annulus_base.h"
 #include "fix_annulus_wall.h"
 #include "modify.h"
 #include "update.h"
@@ -181,6 +182,13 @@ void FixAnnulusAve::init()
     }
   MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
   if (total[1] > 0.0) settings.mass = total[0] / total[1];
+  // The classifier leaves out the rows the base sweeps (the first base fix).
+  for (auto *fix : modify->get_fix_by_style("^annulus/base"))
+    if (auto *base = dynamic_cast<FixAnnulusBase *>(fix)) {
+      const annulus::BaseDrive &drive = base->get_drive();
+      settings.roll_z_min = drive.mean_height() + std::fabs(drive.amplitude()) + settings.diameter;
+      break;
+    }
   if (auto *wall = bins->wall_fix()) {
     settings.inner_radius = wall->get_geometry().inner_radius();
     settings.outer_radius = wall->get_geometry().outer_radius();

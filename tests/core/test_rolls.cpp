@@ -15,8 +15,10 @@
 // sigma sqrt(sum_{i<k} w_i^2) / sqrt(B), w_i = (r_{i+1}^2 - r_i^2) / 2.
 // The tolerances are stated where they are used, as multiples of the
 // standard deviation of the statistic checked.
-#include "annulus_rolls.h"
+#include "annulus_field_file.h"
+#include "annulus_fields.h"
 #include "annulus_quadrature.h"
+#include "annulus_rolls.h"
 
 #include <gtest/gtest.h>
 
@@ -614,4 +616,45 @@ TEST(Rolls, UnreliableBinsNeitherMakeNorHideACell)
   EXPECT_NEAR(masked.strength, flow.psi_max(grid), 5.0 * masked.strength_error);
   EXPECT_THROW(classify_rolls(grid, sf, mean, 5.0, std::vector<bool>(3, true)),
                std::invalid_argument);
+}
+
+TEST(Rolls, RowsOfTheBaseStrokeDoNotCount)
+{
+  // analyse_fields() leaves out of the classification the rows whose centre
+  // lies below FieldFileSettings::roll_z_min (the base's stroke): a clear
+  // clockwise roll in the bulk plus a strong counter-rotating eddy near the
+  // inner wall confined to the two bottom rows reads as double with every
+  // row, clockwise
+  // without the bottom ones. Block samples of a steady field with noise are
+  // fed to the accumulator as j_z = sum w v_z / (samples V_bin) by one grain
+  // per bin of weight 1 and the wanted v_z.
+  const CylindricalGrid grid = make_grid();
+  std::vector<double> jz = single_roll(100.0).jz(grid);
+  for (int iz = 0; iz < 2; ++iz) {
+    jz[grid.bin(2, iz)] -= 300.0;
+    jz[grid.bin(4, iz)] += 300.0 * grid.r_centre(2) / grid.r_centre(4);
+  }
+  annulus::FieldAccumulator acc(grid, false, 1);
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  for (int block = 0; block < 30; ++block) {
+    annulus::SampleSums sums = acc.empty_sums();
+    for (int b = 0; b < grid.nbins(); ++b) {
+      const int ir = b % grid.nr(), iz = b / grid.nr();
+      const double v = (jz[b] + noise(rng)) * grid.bin_volume(b);
+      // 20 grains of weight 1 per bin and sample: reliable bins
+      for (int k = 0; k < 20; ++k) {
+        annulus::Grain g{grid.r_centre(ir), 0.0, grid.z_centre(iz), 0.0, 0.0, v / 20.0, 1.0, 0.0};
+        acc.add_grain(g, sums);
+      }
+    }
+    acc.commit_sample(sums);
+  }
+  annulus::FieldFileSettings settings;
+  const auto every_row = annulus::analyse_fields(acc, settings, {});
+  EXPECT_EQ(every_row.rolls.roll_class, RollClass::Double);
+  settings.roll_z_min = grid.z_edge(2);
+  const auto bulk = annulus::analyse_fields(acc, settings, {});
+  EXPECT_EQ(bulk.rolls.roll_class, RollClass::Clockwise);
+  EXPECT_GE(bulk.rolls.negative.z, grid.z_edge(2));
 }

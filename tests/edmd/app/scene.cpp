@@ -589,6 +589,8 @@ FieldFileSettings field_file_settings(const Scene &scene)
   }
   s.inner_radius = c.inner_radius;
   s.outer_radius = c.outer_radius;
+  // As fix annulus/ave: the rows the base sweeps do not enter the classifier.
+  if (c.domain == Domain::Annulus) s.roll_z_min = base_top(c) + c.diameter;
   return s;
 }
 
