@@ -1,9 +1,14 @@
 // Throughput of the reference event-driven engine (tests/edmd/engine) on the
 // bulk benchmark and the annulus scenes; see README.md for the figures.
 //
-//   edmd_bench [--quick] [--robust]
+//   edmd_bench [--quick] [--robust] [--wall]
 //     --quick   fewer events per measurement (a smoke run)
 //     --robust  also the 1e7-event run of the dissipative four-layer bed
+//     --wall    time by the wall clock instead of the thread's CPU time
+//
+// The CPU time of the thread is the default: on a shared machine it leaves
+// out the time the benchmark waits for a core (other jobs sharing the
+// caches still show).
 #include "edmd_engine.h"
 #include "edmd_placement.h"
 
@@ -12,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <string>
 
@@ -22,19 +28,32 @@ namespace {
 
 constexpr double kSigma = 0.005, kInf = std::numeric_limits<double>::infinity();
 
+bool use_wall_clock = false;
+
+// Seconds on the wall clock or of this thread's CPU time (--wall).
+double now_seconds()
+{
+  if (use_wall_clock)
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 struct Measurement {
   std::uint64_t events = 0;
-  double wall = 0.0, simulated = 0.0;
+  double seconds = 0.0, simulated = 0.0;    // run time (CPU or wall clock), simulated
 };
 
 Measurement time_events(Engine &engine, std::uint64_t events)
 {
   const std::uint64_t e0 = engine.tallies().events;
   const double t0 = engine.time();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = now_seconds();
   engine.run_until(kInf, events);
   Measurement m;
-  m.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.seconds = now_seconds() - start;
   m.events = engine.tallies().events - e0;
   m.simulated = engine.time() - t0;
   return m;
@@ -43,8 +62,8 @@ Measurement time_events(Engine &engine, std::uint64_t events)
 void print(const char *name, std::size_t n, const Measurement &m)
 {
   std::printf("%-26s N=%6zu  %9.3g events/s  %8.1f ns/event  %9.3g events/sim-s  %8.3g s/sim-s\n",
-              name, n, m.events / m.wall, 1e9 * m.wall / m.events, m.events / m.simulated,
-              m.wall / m.simulated);
+              name, n, m.events / m.seconds, 1e9 * m.seconds / m.events, m.events / m.simulated,
+              m.seconds / m.simulated);
   std::fflush(stdout);
 }
 
@@ -101,8 +120,10 @@ int main(int argc, char **argv)
       quick = true;
     else if (std::strcmp(argv[i], "--robust") == 0)
       robust = true;
+    else if (std::strcmp(argv[i], "--wall") == 0)
+      use_wall_clock = true;
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--robust]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--robust] [--wall]\n", argv[0]);
       return 2;
     }
   }
@@ -140,7 +161,7 @@ int main(int argc, char **argv)
     const double ri = 3.5, ro = 14.5, area = (ro * ro - ri * ri) * n / 2644.0;
     c.outer_radius = std::sqrt(ri * ri + area) * kSigma;
     const Measurement m = run_scene("4 layers, wider annulus", c, n, settle, events);
-    const double cost = m.wall / m.events;
+    const double cost = m.seconds / m.events;
     if (first == 0.0) first = cost;
     std::printf("%26s   R_o = %.1f sigma; cost relative to N=661: %.2f\n", "",
                 c.outer_radius / kSigma, cost / first);
@@ -150,7 +171,7 @@ int main(int argc, char **argv)
   for (std::size_t n : sizes) {
     const Measurement m =
         run_scene("deep bed", annulus_scene(0.302 * kSigma, 0.2, 0.6), n, settle, events);
-    const double cost = m.wall / m.events;
+    const double cost = m.seconds / m.events;
     if (first == 0.0) first = cost;
     std::printf("%26s   cost relative to N=661: %.2f\n", "", cost / first);
   }
@@ -161,15 +182,15 @@ int main(int argc, char **argv)
     const EngineConfig c = annulus_scene(0.302 * kSigma, 0.2, 0.2);
     Engine engine(c, lattice_in_annulus(c, 2644, 0.1, 7));
     engine.run_until(0.2);
-    double least = kInf, wall = 0.0;
+    double least = kInf, seconds = 0.0;
     for (int chunk = 0; chunk < 10; ++chunk) {
       const Measurement m = time_events(engine, 1000000);
       least = std::min(least, m.simulated);
-      wall += m.wall;
+      seconds += m.seconds;
     }
     std::printf("  simulated time per 1e6 events: at least %.3g s; %.3g events/s; max overlap "
                 "%.2g sigma; t = %.3g s\n",
-                least, 1e7 / wall, engine.max_overlap_seen(), engine.time());
+                least, 1e7 / seconds, engine.max_overlap_seen(), engine.time());
   }
   return 0;
 }

@@ -29,6 +29,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -48,6 +49,8 @@ namespace {
   constexpr double kInputTolerance = 1e-10;
   // Largest depth (in sigma) by which the sine root search may miss a graze.
   constexpr double kGrazeTolerance = 1e-12;
+  // Children of the calendar's top whose grains are prefetched at each event.
+  constexpr int kPrefetchedChildren = 2;
 
   enum class Kind : std::uint8_t { None, Pair, Inner, Outer, Base, Lid };
 
@@ -175,13 +178,17 @@ struct Engine::Impl {
   double width[3] = {1.0, 1.0, 1.0};
   double origin[3] = {0.0, 0.0, 0.0};
   double layer0_top = 0.0;    // annulus: top of the open bottom layer
-  // Cell contents: cell c holds cell_count[c] grains in
-  // cell_slots[c * slot_capacity ...], contiguous so that a scan does not
-  // chase pointers. The capacity doubles if a cell ever overflows (a regular
-  // cell holds at most 8 grains; only the open layers can hold more).
-  std::vector<int> cell_slots;
-  std::vector<std::uint16_t> cell_count;
-  int slot_capacity = 8;
+  // Cell contents: cell c is the block of block_size ints at
+  // blocks()[c * block_size]: its number of grains, then the grains. Count
+  // and grains share one 32-byte block, and the blocks are aligned to cache
+  // lines, so that a scan reads one line per pair of cells and chases no
+  // pointers: in large systems the cells are the scan's main cache misses.
+  // The block size doubles if a cell ever overflows (a regular cell holds at
+  // most 8 grains, rarely more than 4; only the open layers can hold more).
+  std::vector<int> cell_storage;    // the blocks from cell_offset on
+  std::size_t cell_offset = 0;
+  std::size_t cell_total = 0;
+  int block_size = 8;
   std::vector<int> candidates;               // scratch of best_pair
   std::vector<std::uint8_t> column_flags;    // kNearInner | kNearOuter
   std::vector<std::uint8_t> layer_near_lid;
@@ -319,8 +326,9 @@ struct Engine::Impl {
       origin[2] = layer0_top - width[2];
     }
     const std::size_t cells = static_cast<std::size_t>(n[0]) * n[1] * n[2];
-    cell_count.assign(cells, 0);
-    cell_slots.assign(cells * slot_capacity, -1);
+    cell_total = cells;
+    allocate_blocks(cell_storage, cell_offset, block_size);
+    for (std::size_t c = 0; c < cells; ++c) cell_block(static_cast<int>(c))[0] = 0;
     column_flags.assign(static_cast<std::size_t>(n[0]) * n[1], 0);
     layer_near_lid.assign(n[2], 0);
     if (periodic) return;
@@ -458,39 +466,60 @@ struct Engine::Impl {
       }
   }
 
+  // cell_total blocks of `size` ints in storage, from a cache line on.
+  void allocate_blocks(std::vector<int> &storage, std::size_t &offset, int size) const
+  {
+    constexpr std::size_t kLine = 64, kPerLine = kLine / sizeof(int);
+    storage.assign(cell_total * size + kPerLine, -1);
+    const auto address = reinterpret_cast<std::uintptr_t>(storage.data());
+    offset = (kLine - address % kLine) % kLine / sizeof(int);
+  }
+  const int *blocks() const { return cell_storage.data() + cell_offset; }
+  int *cell_block(int cell)
+  {
+    return cell_storage.data() + cell_offset + std::size_t(cell) * block_size;
+  }
+  const int *cell_block(int cell) const
+  {
+    return blocks() + static_cast<std::size_t>(cell) * block_size;
+  }
+  int cell_size(int cell) const { return cell_block(cell)[0]; }
+  const int *cell_begin(int cell) const { return cell_block(cell) + 1; }
+
   void link(int i)
   {
     Grain &p = grains[i];
-    if (cell_count[p.cell] == slot_capacity) grow_cells();
-    const int k = cell_count[p.cell]++;
-    cell_slots[static_cast<std::size_t>(p.cell) * slot_capacity + k] = i;
+    if (cell_size(p.cell) == block_size - 1) grow_cells();
+    int *block = cell_block(p.cell);
+    const int k = block[0]++;
+    block[1 + k] = i;
     p.slot = k;
   }
 
   void unlink(int i)
   {
     const Grain &p = grains[i];
-    int *slots = &cell_slots[static_cast<std::size_t>(p.cell) * slot_capacity];
-    const int last = --cell_count[p.cell];
-    const int moved = slots[last];
-    slots[p.slot] = moved;
+    int *block = cell_block(p.cell);
+    const int last = --block[0];
+    const int moved = block[1 + last];
+    block[1 + p.slot] = moved;
     grains[moved].slot = p.slot;
   }
 
   void grow_cells()
   {
-    require(slot_capacity < 32768, "too many grains in one cell");
-    const int capacity = 2 * slot_capacity;
-    std::vector<int> slots(cell_count.size() * capacity, -1);
-    for (std::size_t c = 0; c < cell_count.size(); ++c)
-      std::copy_n(&cell_slots[c * slot_capacity], cell_count[c], &slots[c * capacity]);
-    cell_slots.swap(slots);
-    slot_capacity = capacity;
-  }
-
-  const int *cell_begin(int cell) const
-  {
-    return &cell_slots[static_cast<std::size_t>(cell) * slot_capacity];
+    require(block_size < 32768, "too many grains in one cell");
+    const int size = 2 * block_size;
+    std::vector<int> storage;
+    std::size_t offset = 0;
+    allocate_blocks(storage, offset, size);
+    for (std::size_t c = 0; c < cell_total; ++c) {
+      const int *old = cell_block(static_cast<int>(c));
+      std::copy_n(old, 1 + old[0], &storage[offset + c * size]);
+    }
+    cell_storage.swap(storage);
+    cell_offset = offset;
+    block_size = size;
   }
 
   // Cell of a grain from its stored position, then its next crossing.
@@ -815,27 +844,31 @@ struct Engine::Impl {
 
   // Candidates of grain i against the grains in the cells visited by
   // for_cells (a for_neighbour_cells call), gathered into one list first.
-  // With the usual capacity of 8 each cell is copied whole, a fixed-size
-  // branch-free copy (the counts are unpredictable).
+  // With the usual blocks of 8 (or 16) the grain slots of a cell are copied
+  // whole, a fixed-size branch-free copy (the counts are unpredictable).
   template <class ForCells> PairCandidate best_pair(int i, double now, ForCells for_cells)
   {
-    const std::size_t room = 27 * static_cast<std::size_t>(slot_capacity) + 8;
+    const std::size_t room = 27 * static_cast<std::size_t>(block_size) + 8;
     if (candidates.size() < room) candidates.resize(room);
     int *buffer = candidates.data();
     int count = 0;
-    const int *slots = cell_slots.data();
-    const std::uint16_t *counts = cell_count.data();
-    if (slot_capacity == 8) {
+    const int *blocks = this->blocks();
+    auto copy_whole = [&](auto size) {    // size: the block size, a constant
       for_cells([&](int cell) {
-        __builtin_memcpy(buffer + count, slots + 8 * static_cast<std::size_t>(cell),
-                         8 * sizeof(int));
-        count += counts[cell];
+        const int *block = blocks + size * static_cast<std::size_t>(cell);
+        __builtin_memcpy(buffer + count, block + 1, (size - 1) * sizeof(int));
+        count += block[0];
       });
+    };
+    if (block_size == 8) {
+      copy_whole(std::integral_constant<int, 8>());
+    } else if (block_size == 16) {    // dense beds, after a cell once held 8 grains
+      copy_whole(std::integral_constant<int, 16>());
     } else {
-      const std::size_t capacity = slot_capacity;
+      const std::size_t size = block_size;
       for_cells([&](int cell) {
-        const int *first = slots + capacity * cell;
-        for (int k = 0; k < counts[cell]; ++k) buffer[count++] = first[k];
+        const int *block = blocks + size * cell;
+        for (int k = 0; k < block[0]; ++k) buffer[count++] = block[1 + k];
       });
     }
     return periodic ? best_of<true>(i, buffer, count, now) : best_of<false>(i, buffer, count, now);
@@ -1282,7 +1315,7 @@ struct Engine::Impl {
     for (std::size_t i = 0; i < grains.size(); ++i) {
       const Grain &p = grains[i];
       for_neighbour_cells(p, -1, 0, [&](int cell) {
-        for (int k = 0; k < cell_count[cell]; ++k) {
+        for (int k = 0; k < cell_size(cell); ++k) {
           const int j = cell_begin(cell)[k];
           if (static_cast<std::size_t>(j) <= i) continue;
           double d[3] = {now[j].x - now[i].x, now[j].y - now[i].y, now[j].z - now[i].z};
@@ -1308,6 +1341,16 @@ struct Engine::Impl {
       if (!(t < t_end)) break;
       if (done >= max_events) return false;
       const int i = heap.top();
+      // The next event is most often one of the top's children's: start
+      // fetching their grains while this event is processed (in large
+      // systems these are cache misses).
+      for (int c = 0; c < kPrefetchedChildren; ++c) {
+        const int next = heap.child_of_top(c);
+        if (next >= 0) {
+          __builtin_prefetch(&grains[next]);
+          __builtin_prefetch(&motion[next]);
+        }
+      }
       Grain &p = grains[i];
       time = t;
       if (p.coll_time <= p.cross_time) {
