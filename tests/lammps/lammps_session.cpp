@@ -7,7 +7,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <string>
+#include <unistd.h>
 
 namespace annulus_test {
 
@@ -119,6 +123,25 @@ std::string granular_box(double half_width, double z_lo, double z_hi, double sti
   lines += buffer;
   if (gravity) lines += "fix gravity all gravity 9.81 vector 0 0 -1\n";
   return lines;
+}
+
+std::string warnings_of(const std::string &lines)
+{
+  const std::string log = (std::filesystem::temp_directory_path() /
+                           ("annulus-warnings-" + std::to_string(getpid()) + ".log"))
+                              .string();
+  {
+    LammpsSession lmp;
+    lmp.run("log " + log);
+    lmp.run(lines);
+    lmp.run("log none");
+  }
+  std::ifstream in(log);
+  std::string line, warnings;
+  while (std::getline(in, line))
+    if (line.find("WARNING") != std::string::npos) warnings += line + "\n";
+  std::filesystem::remove(log);
+  return warnings;
 }
 
 }    // namespace annulus_test

@@ -40,6 +40,9 @@ class LammpsSession {
   int equal_counter_ = 0;
 };
 
+// The WARNING lines LAMMPS logs while a new session runs `lines`.
+std::string warnings_of(const std::string &lines);
+
 // Input lines of an SI-unit box with granular spheres ready for the fixes:
 // atom style sphere, pair granular hooke with the grain restitution, gravity,
 // nve/sphere. The box is empty, or read from a LAMMPS data file.

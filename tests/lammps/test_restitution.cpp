@@ -10,10 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 using annulus_test::LammpsSession;
 
@@ -183,25 +180,13 @@ std::string warnings_at(double steps_per_contact)
 {
   const double t_c = annulus::hooke_contact_time(
       kHookeStiffness, kMass, annulus::hooke_gamma_n(0.79, kHookeStiffness, kMass));
-  const std::string log = (std::filesystem::temp_directory_path() /
-                           ("annulus-warn-" + std::to_string(getpid()) + ".log"))
-                              .string();
-  {
-    LammpsSession lmp;
-    lmp.run("log " + log);
-    lmp.run(annulus_test::granular_box(0.1, -0.05, 0.1, kHookeStiffness, 0.91,
-                                       t_c / steps_per_contact, false));
-    lmp.run("create_atoms 1 single 0.045 0 0.05 units box\n"
-            "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
-            "fix surface all annulus/wall granular hooke 1e5 0.79 inner 0.0175 outer 0.0725\n"
-            "run 0\nlog none");
-  }
-  std::ifstream in(log);
-  std::string line, warnings;
-  while (std::getline(in, line))
-    if (line.find("WARNING") != std::string::npos) warnings += line + "\n";
-  std::filesystem::remove(log);
-  return warnings;
+  return annulus_test::warnings_of(
+      annulus_test::granular_box(0.1, -0.05, 0.1, kHookeStiffness, 0.91, t_c / steps_per_contact,
+                                 false) +
+      "create_atoms 1 single 0.045 0 0.05 units box\n"
+      "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+      "fix surface all annulus/wall granular hooke 1e5 0.79 inner 0.0175 outer 0.0725\n"
+      "run 0");
 }
 
 TEST(StabilityCheck, WarnsBelowFiftyStepsPerContact)

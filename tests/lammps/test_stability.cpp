@@ -9,11 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <string>
-#include <unistd.h>
 
 using annulus_test::LammpsSession;
 
@@ -26,25 +23,12 @@ constexpr double kDiameter = 0.005;
 // (grain at 1 m/s on impact, bouncing with e = 0.9), over 0.4 s.
 std::string warnings_of_drop(double stiffness)
 {
-  const std::string log = (std::filesystem::temp_directory_path() /
-                           ("annulus-overlap-" + std::to_string(getpid()) + ".log"))
-                              .string();
-  {
-    LammpsSession lmp;
-    lmp.run("log " + log);
-    lmp.run(annulus_test::granular_box(0.1, -0.05, 0.2, 1e5, 0.91, 1e-5));
-    lmp.run("create_atoms 1 single 0.03 0 0.0525 units box\n"
-            "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n" +
-            std::string("fix base all annulus/base granular hooke ") + std::to_string(stiffness) +
-            " 0.9 drive sawtooth 0 50\n"
-            "run 40000\nlog none");
-  }
-  std::ifstream in(log);
-  std::string line, warnings;
-  while (std::getline(in, line))
-    if (line.find("WARNING") != std::string::npos) warnings += line + "\n";
-  std::filesystem::remove(log);
-  return warnings;
+  return annulus_test::warnings_of(annulus_test::granular_box(0.1, -0.05, 0.2, 1e5, 0.91, 1e-5) +
+                                   "create_atoms 1 single 0.03 0 0.0525 units box\n"
+                                   "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+                                   "fix base all annulus/base granular hooke " +
+                                   std::to_string(stiffness) +
+                                   " 0.9 drive sawtooth 0 50\nrun 40000");
 }
 
 int count_of(const std::string &text, const std::string &word)
