@@ -67,22 +67,6 @@ void print(const char *name, std::size_t n, const Measurement &m)
   std::fflush(stdout);
 }
 
-EngineConfig annulus_scene(double amplitude, double e_inner, double e_outer)
-{
-  EngineConfig c;
-  c.diameter = kSigma;
-  c.mass = 1.874e-4;
-  c.gravity = 9.81;
-  c.inner_radius = 3.5 * kSigma;
-  c.outer_radius = 14.5 * kSigma;
-  c.drive = BaseDrive(DriveShape::Sawtooth, amplitude, 50.0);
-  c.e_grain = c.e_base = 0.91;
-  c.e_inner = e_inner;
-  c.e_outer = e_outer;
-  c.tc = -1.0;
-  return c;
-}
-
 // Placed on a loose lattice, then settled for `settle` simulated seconds
 // (untimed) before the measurement; the event mix is of the measurement.
 Measurement run_scene(const char *name, const EngineConfig &c, std::size_t n, double settle,
@@ -132,13 +116,7 @@ int main(int argc, char **argv)
   // (a) Bulk: elastic spheres, periodic box, N = 2916 (FCC 9^3 x 4),
   // n sigma^3 = 0.5, T = 1; melted for 2e5 events before timing.
   {
-    EngineConfig c;
-    c.domain = Domain::PeriodicBox;
-    c.diameter = 1.0;
-    c.mass = 1.0;
-    c.gravity = 0.0;
-    c.e_grain = 1.0;
-    c.tc = 0.0;
+    EngineConfig c = elastic_box();
     Engine engine(c, fcc_in_box(c, 9, 0.5, 1.0, 1));
     engine.run_until(kInf, 200000);
     print("bulk n=0.5 elastic", engine.size(), time_events(engine, events));
@@ -146,8 +124,9 @@ int main(int argc, char **argv)
 
   // (b) The annulus scenes (sigma 5 mm, R_i = 3.5 sigma, R_o = 14.5 sigma).
   const double settle = quick ? 0.1 : 0.2;
-  run_scene("four layers (0.2/0.6)", annulus_scene(0.302 * kSigma, 0.2, 0.6), 2644, settle, events);
-  run_scene("monolayer (0.79/0.79)", annulus_scene(1.12e-3, 0.79, 0.79), 661, settle, events);
+  run_scene("four layers (0.2/0.6)", reference_annulus(0.302 * kSigma, 0.2, 0.6), 2644, settle,
+            events);
+  run_scene("monolayer (0.79/0.79)", reference_annulus(1.12e-3, 0.79, 0.79), 661, settle, events);
 
   // Cost per event against N, two ways: (1) four-layer beds in annuli of
   // growing area (R_i = 3.5 sigma, R_o chosen for N / 661 times the
@@ -157,7 +136,7 @@ int main(int argc, char **argv)
   std::printf("\ncost per event vs N, four-layer beds in wider annuli:\n");
   double first = 0.0;
   for (std::size_t n : sizes) {
-    EngineConfig c = annulus_scene(0.302 * kSigma, 0.2, 0.6);
+    EngineConfig c = reference_annulus(0.302 * kSigma, 0.2, 0.6);
     const double ri = 3.5, ro = 14.5, area = (ro * ro - ri * ri) * n / 2644.0;
     c.outer_radius = std::sqrt(ri * ri + area) * kSigma;
     const Measurement m = run_scene("4 layers, wider annulus", c, n, settle, events);
@@ -170,7 +149,7 @@ int main(int argc, char **argv)
   first = 0.0;
   for (std::size_t n : sizes) {
     const Measurement m =
-        run_scene("deep bed", annulus_scene(0.302 * kSigma, 0.2, 0.6), n, settle, events);
+        run_scene("deep bed", reference_annulus(0.302 * kSigma, 0.2, 0.6), n, settle, events);
     const double cost = m.seconds / m.events;
     if (first == 0.0) first = cost;
     std::printf("%26s   cost relative to N=661: %.2f\n", "", cost / first);
@@ -179,7 +158,7 @@ int main(int argc, char **argv)
   if (robust) {
     // The dissipative bed of the robustness test, 1e7 events in 1e6 chunks.
     std::printf("\nfour layers, e_iw = e_ow = 0.2, 1e7 events:\n");
-    const EngineConfig c = annulus_scene(0.302 * kSigma, 0.2, 0.2);
+    const EngineConfig c = reference_annulus(0.302 * kSigma, 0.2, 0.2);
     Engine engine(c, lattice_in_annulus(c, 2644, 0.1, 7));
     engine.run_until(0.2);
     double least = kInf, seconds = 0.0;

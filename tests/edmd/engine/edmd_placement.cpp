@@ -8,6 +8,35 @@
 
 namespace annulus::edmd {
 
+EngineConfig reference_annulus(double amplitude, double e_inner, double e_outer)
+{
+  constexpr double sigma = 0.005;
+  EngineConfig c;
+  c.diameter = sigma;
+  c.mass = 1.874e-4;
+  c.gravity = 9.81;
+  c.inner_radius = 3.5 * sigma;
+  c.outer_radius = 14.5 * sigma;
+  c.drive = BaseDrive(DriveShape::Sawtooth, amplitude, 50.0);
+  c.e_grain = c.e_base = 0.91;
+  c.e_inner = e_inner;
+  c.e_outer = e_outer;
+  c.tc = -1.0;    // the engine's default
+  return c;
+}
+
+EngineConfig elastic_box(double tc)
+{
+  EngineConfig c;
+  c.domain = Domain::PeriodicBox;
+  c.diameter = 1.0;
+  c.mass = 1.0;
+  c.gravity = 0.0;
+  c.e_grain = 1.0;
+  c.tc = tc;
+  return c;
+}
+
 std::vector<ParticleState> fcc_in_box(EngineConfig &config, int cells, double number_density,
                                       double temperature, std::uint64_t seed)
 {

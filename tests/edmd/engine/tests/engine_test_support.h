@@ -14,34 +14,10 @@ namespace annulus::edmd::testing {
 constexpr double kSigma = 0.005, kMass = 1.874e-4, kGravity = 9.81;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The reference annulus (PHYSICS.md section 2): R_i = 3.5 sigma, R_o = 14.5
-// sigma, symmetric sawtooth of A_0* = 0.302 at 50 Hz, e = e_b = 0.91.
+// The reference annulus (PHYSICS.md section 2) with A_0* = 0.302.
 inline EngineConfig reference_annulus(double e_inner, double e_outer)
 {
-  EngineConfig c;
-  c.diameter = kSigma;
-  c.mass = kMass;
-  c.gravity = kGravity;
-  c.inner_radius = 3.5 * kSigma;
-  c.outer_radius = 14.5 * kSigma;
-  c.drive = BaseDrive(DriveShape::Sawtooth, 0.302 * kSigma, 50.0);
-  c.e_grain = c.e_base = 0.91;
-  c.e_inner = e_inner;
-  c.e_outer = e_outer;
-  c.tc = -1.0;    // the engine's default
-  return c;
-}
-
-inline EngineConfig elastic_box(double tc = 0.0)
-{
-  EngineConfig c;
-  c.domain = Domain::PeriodicBox;
-  c.diameter = 1.0;
-  c.mass = 1.0;
-  c.gravity = 0.0;
-  c.e_grain = 1.0;
-  c.tc = tc;
-  return c;
+  return annulus::edmd::reference_annulus(0.302 * kSigma, e_inner, e_outer);
 }
 
 // Smallest gap (in sigma) between two grains, or between a grain and a
