@@ -34,6 +34,16 @@ foreach(name IN LISTS style_tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endforeach()
 
+# The material and contact files of potentials/.
+add_executable(test_potentials lammps/test_potentials.cpp)
+target_link_libraries(test_potentials PRIVATE lammps_session annulus_core GTest::gtest_main)
+target_compile_definitions(test_potentials PRIVATE
+  ANNULUS_POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
+gtest_discover_tests(test_potentials DISCOVERY_TIMEOUT 120)
+
+# Smoke versions of the examples.
+add_subdirectory(examples)
+
 # Two-rank runs; Open MPI needs leave to run as root and to oversubscribe.
 add_executable(test_mpi_tallies mpi/test_mpi_tallies.cpp)
 target_link_libraries(test_mpi_tallies PRIVATE lammps_session annulus_core GTest::gtest)
