@@ -27,7 +27,8 @@ set(style_tests
   test_energy_balance
   test_restart
   test_bad_input
-  test_stability)
+  test_stability
+  test_stress_scenes)
 foreach(name IN LISTS style_tests)
   add_executable(${name} lammps/${name}.cpp)
   target_link_libraries(${name} PRIVATE lammps_session annulus_core GTest::gtest_main)

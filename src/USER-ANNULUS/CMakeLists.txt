@@ -8,6 +8,7 @@ add_library(annulus_core STATIC
   annulus_fields.cpp
   annulus_modes.cpp
   annulus_rolls.cpp
+  annulus_stability.cpp
   contact_maps.cpp)
 target_include_directories(annulus_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(annulus_core PRIVATE "${FFTW3_INCLUDE_DIR}")

@@ -16,13 +16,18 @@ FixStyle(annulus/base,FixAnnulusBase);
 #include "fix_annulus_boundary.h"
 
 #include "annulus_drive.h"
+#include "annulus_stability.h"
 
 namespace LAMMPS_NS {
 
 class FixAnnulusBase : public FixAnnulusBoundary {
  public:
   FixAnnulusBase(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
   void post_force(int) override;
+  void end_of_step() override;
   double compute_vector(int) override;
 
   const annulus::BaseDrive &get_drive() const { return drive; }
@@ -37,7 +42,28 @@ class FixAnnulusBase : public FixAnnulusBoundary {
   double time_origin;    // simulation time at which the drive's clock reads 0
   bool impact_speed_set;
 
+  // Energy check every energy_check_every steps (0: none), see
+  // docs/fix_annulus_base.rst.
+  bigint energy_check_every;
+  annulus::EnergyBudget budget;
+  double worst_energy_excess;    // largest excess / tolerance of the run
+  bool energy_warned;
+  bool pair_energy_counted;    // pair_style granular with Hooke or Hertz normal models
+  double grains_counted;       // in the group at the last energy evaluation
+
   double drive_time() const;
+  // The energy of the scene and what its boundaries supplied, summed over
+  // ranks (collective).
+  struct SceneEnergy {
+    double mechanical;    // kinetic + rotational + gravitational + all contacts' elastic
+    double kinetic;       // translational + rotational
+    double elastic;       // grain-grain and boundary contacts
+    double scale;         // kinetic + elastic + weight x diameter of every grain
+    double work, dissipated;
+    bool finite;
+  };
+  SceneEnergy scene_energy();
+  double pair_elastic_energy(bool &finite);
 };
 
 }    // namespace LAMMPS_NS

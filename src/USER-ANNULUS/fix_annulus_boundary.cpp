@@ -5,6 +5,7 @@
 #include "fix_annulus_boundary.h"
 
 #include "annulus_args.h"
+#include "annulus_stability.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -31,9 +32,10 @@ using namespace FixConst;
 
 namespace {
 
-// Contact steps below which the fixes warn (PHYSICS.md: coeff_restitution's
-// restitution error is about 1% at t_c/20 and 0.4% at t_c/50).
-constexpr double kMinStepsPerContact = 50.0;
+// Estimated worst restitution error of a boundary contact above which the
+// fixes warn at the start of a run (the estimate is from the measured
+// stability limits, annulus_stability.h).
+constexpr double kRestitutionErrorWarning = 0.005;
 
 struct SubModelChoice {
   const char *keyword;
@@ -335,12 +337,22 @@ void FixAnnulusBoundary::init()
     const double t_c = contact_time(s, min_mass, max_radius);
     if (t_c <= 0.0 || !std::isfinite(t_c)) continue;
     const double steps = t_c / dt;
-    if (steps < kMinStepsPerContact)
+    const double error_estimate =
+        annulus::restitution_error_estimate(normal_law, s.restitution, steps);
+    // Beyond 10% the estimate extrapolates far past the measurements.
+    const std::string how_much = error_estimate > 0.1
+                                     ? std::string("more than 10%")
+                                     : fmt::format("about {:.2g}%", 100.0 * error_estimate);
+    if (error_estimate > kRestitutionErrorWarning)
       error->warning(FLERR,
                      "Fix {}: the timestep resolves a contact with the {} in only {:.1f} steps "
-                     "(t_c = {:.4g}, dt = {:.4g}); use at least {:.0f} for an accurate "
-                     "restitution (about 1% error at t_c/20, 0.4% at t_c/50)",
-                     style, s.name, steps, t_c, dt, kMinStepsPerContact);
+                     "(t_c = {:.4g}, dt = {:.4g}): its restitution {:.3g} may be off by {} "
+                     "({} law, measured); {:.0f} steps keep it below {:.2g}%",
+                     style, s.name, steps, t_c, dt, s.restitution, how_much,
+                     normal_law == annulus::NormalLaw::Hooke ? "hooke" : "hertz",
+                     std::ceil(annulus::steps_for_restitution_error(normal_law, s.restitution,
+                                                                    kRestitutionErrorWarning)),
+                     100.0 * kRestitutionErrorWarning);
   }
 }
 
@@ -348,7 +360,10 @@ void FixAnnulusBoundary::init()
 
 void FixAnnulusBoundary::setup(int vflag)
 {
-  for (auto &s : surfaces) s.overlap_warned = false;
+  for (auto &s : surfaces) {
+    s.overlap_warned = false;
+    s.run_max_overlap = 0.0;
+  }
   if (utils::strmatch(update->integrate_style, "^verlet")) {
     post_force(vflag);
   } else {
@@ -536,6 +551,7 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
   surface.contacts += 1.0;
   const double overlap = m->delta / (2.0 * radius);
   surface.max_overlap = std::max(surface.max_overlap, overlap);
+  surface.run_max_overlap = std::max(surface.run_max_overlap, overlap);
   if (overlap > kOverlapWarning && !surface.overlap_warned) {
     surface.overlap_warned = true;
     error->warning(FLERR,
@@ -567,19 +583,20 @@ const FixAnnulusBoundary::Totals &FixAnnulusBoundary::totals(int surface_index)
 {
   if (!totals_valid || totals_step != update->ntimestep) {
     const int n = static_cast<int>(surfaces.size());
-    std::vector<double> sums(4 * n), sums_all(4 * n), maxima(n), maxima_all(n);
+    std::vector<double> sums(4 * n), sums_all(4 * n), maxima(2 * n), maxima_all(2 * n);
     for (int k = 0; k < n; k++) {
       sums[4 * k + 0] = surfaces[k].work;
       sums[4 * k + 1] = surfaces[k].dissipated;
       sums[4 * k + 2] = surfaces[k].stored;
       sums[4 * k + 3] = surfaces[k].contacts;
-      maxima[k] = surfaces[k].max_overlap;
+      maxima[2 * k] = surfaces[k].max_overlap;
+      maxima[2 * k + 1] = surfaces[k].run_max_overlap;
     }
     MPI_Allreduce(sums.data(), sums_all.data(), 4 * n, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(maxima.data(), maxima_all.data(), n, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(maxima.data(), maxima_all.data(), 2 * n, MPI_DOUBLE, MPI_MAX, world);
     for (int k = 0; k < n; k++)
       cached_totals[k] = {sums_all[4 * k + 0], sums_all[4 * k + 1], sums_all[4 * k + 2],
-                          maxima_all[k], sums_all[4 * k + 3]};
+                          maxima_all[2 * k],   sums_all[4 * k + 3], maxima_all[2 * k + 1]};
     totals_step = update->ntimestep;
     totals_valid = true;
   }
@@ -593,6 +610,20 @@ double FixAnnulusBoundary::compute_scalar()
   double stored = 0.0;
   for (int k = 0; k < static_cast<int>(surfaces.size()); k++) stored += totals(k).stored;
   return stored;
+}
+
+double FixAnnulusBoundary::total_work()
+{
+  double work = 0.0;
+  for (int k = 0; k < static_cast<int>(surfaces.size()); k++) work += totals(k).work;
+  return work;
+}
+
+double FixAnnulusBoundary::total_dissipated()
+{
+  double dissipated = 0.0;
+  for (int k = 0; k < static_cast<int>(surfaces.size()); k++) dissipated += totals(k).dissipated;
+  return dissipated;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -52,6 +52,12 @@ class FixAnnulusBoundary : public Fix {
 
   // Impact speed used for the Hertz contact-time estimate; 0 when unknown.
   double get_impact_speed() const { return impact_speed; }
+  // Energy budget of all surfaces of the fix, summed over ranks (collective
+  // calls): work done on the grains, energy dissipated (both cumulative)
+  // and elastic energy stored in the current contacts.
+  double total_work();
+  double total_dissipated();
+  double total_stored() { return compute_scalar(); }
 
  protected:
   struct Surface {
@@ -64,12 +70,13 @@ class FixAnnulusBoundary : public Fix {
     Granular_NS::GranularModel *model = nullptr;
     double **history = nullptr;
     // tallies: cumulative ones are per rank, summed on output
-    double work = 0.0;              // done by the surface on the grains
-    double dissipated = 0.0;        // by the non-conservative contact forces
-    double stored = 0.0;            // elastic energy in current contacts
-    double max_overlap = 0.0;       // largest overlap / grain diameter this step
-    double contacts = 0.0;          // grains in contact this step
-    bool overlap_warned = false;    // this rank warned of a deep overlap in this run
+    double work = 0.0;               // done by the surface on the grains
+    double dissipated = 0.0;         // by the non-conservative contact forces
+    double stored = 0.0;             // elastic energy in current contacts
+    double max_overlap = 0.0;        // largest overlap / grain diameter this step
+    double run_max_overlap = 0.0;    // the same, largest since the run's setup
+    double contacts = 0.0;           // grains in contact this step
+    bool overlap_warned = false;     // this rank warned of a deep overlap in this run
   };
 
   // Overlap (/ grain diameter) above which a contact is warned of, once per
@@ -117,7 +124,7 @@ class FixAnnulusBoundary : public Fix {
   // Sums of the tallies over all ranks (cumulative and per step), cached
   // until the next post_force().
   struct Totals {
-    double work, dissipated, stored, max_overlap, contacts;
+    double work, dissipated, stored, max_overlap, contacts, run_max_overlap;
   };
   const Totals &totals(int surface_index);
 

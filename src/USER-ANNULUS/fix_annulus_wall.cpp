@@ -26,6 +26,7 @@ enum WallOutput {
   CONTACTS_LID,
   MAX_OVERLAP,
   STORED,
+  RUN_MAX_OVERLAP,
   NUM_OUTPUTS
 };
 }    // namespace
@@ -129,7 +130,7 @@ FixAnnulusWall::FixAnnulusWall(LAMMPS *lmp, int narg, char **arg) :
   }
 
   size_vector = NUM_OUTPUTS;
-  extlist = new int[NUM_OUTPUTS]{1, 1, 1, 1, 1, 1, 0, 1};
+  extlist = new int[NUM_OUTPUTS]{1, 1, 1, 1, 1, 1, 0, 1, 0};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -255,6 +256,12 @@ double FixAnnulusWall::compute_vector(int n)
     double largest = 0.0;
     for (int k = 0; k < static_cast<int>(surfaces.size()); k++)
       largest = std::max(largest, totals(k).max_overlap);
+    return largest;
+  }
+  case RUN_MAX_OVERLAP: {
+    double largest = 0.0;
+    for (int k = 0; k < static_cast<int>(surfaces.size()); k++)
+      largest = std::max(largest, totals(k).run_max_overlap);
     return largest;
   }
   case STORED: {

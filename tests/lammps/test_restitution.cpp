@@ -174,22 +174,23 @@ std::string case_name(const ::testing::TestParamInfo<Case> &info)
 
 INSTANTIATE_TEST_SUITE_P(AllSurfaces, Restitution, ::testing::ValuesIn(all_cases()), case_name);
 
-// The fixes warn when the timestep resolves a contact with fewer than 50
-// steps, and say how many it gets.
+// The fixes warn when the timestep makes a contact's estimated restitution
+// error exceed 0.5% (for Hooke e = 0.2: below about 33 steps), and say how
+// many steps it gets.
 std::string warnings_at(double steps_per_contact)
 {
   const double t_c = annulus::hooke_contact_time(
-      kHookeStiffness, kMass, annulus::hooke_gamma_n(0.79, kHookeStiffness, kMass));
+      kHookeStiffness, kMass, annulus::hooke_gamma_n(0.2, kHookeStiffness, kMass));
   return annulus_test::warnings_of(
       annulus_test::granular_box(0.1, -0.05, 0.1, kHookeStiffness, 0.91, t_c / steps_per_contact,
                                  false) +
       "create_atoms 1 single 0.045 0 0.05 units box\n"
       "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
-      "fix surface all annulus/wall granular hooke 1e5 0.79 inner 0.0175 outer 0.0725\n"
+      "fix surface all annulus/wall granular hooke 1e5 0.2 inner 0.0175 outer 0.0725\n"
       "run 0");
 }
 
-TEST(StabilityCheck, WarnsBelowFiftyStepsPerContact)
+TEST(StabilityCheck, WarnsWhenTheRestitutionErrorExceedsHalfAPercent)
 {
   const std::string coarse = warnings_at(20.0);
   EXPECT_NE(coarse.find("annulus/wall"), std::string::npos) << coarse;

@@ -1,7 +1,9 @@
 // Guards against numerical trouble: the boundary fixes warn once per run of
-// a contact deeper than 5% of the grain diameter, and the fixes and the
+// a contact deeper than 5% of the grain diameter, warn at a run's start
+// when the timestep makes a contact's restitution error exceed 0.5%, and the fixes and the
 // compute stop with the atom's ID when a grain's position or velocity is not
 // finite (a NaN defeats every geometric test and LAMMPS's neighbour check).
+#include "annulus_stability.h"
 #include "lammps_session.h"
 
 #include "library.h"
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -84,6 +87,64 @@ TEST(NonFiniteGrain, BinningStopsBeforeAveragingIt)
       "fix fields all annulus/ave 1 bins file /dev/null\n");
   EXPECT_NE(error.find("Compute annulus/bin: atom 1 has a non-finite"), std::string::npos) << error;
   EXPECT_NE(error.find("nan"), std::string::npos) << error;
+}
+
+}    // namespace
+
+namespace {
+
+// The timestep warning of the boundary fixes follows the measured
+// restitution error of a contact (docs/contact_models.rst, "Stability
+// limits"): it warns when the estimated error passes 0.5%. Warnings of one
+// grain near two Hooke walls of restitution e, at `steps` steps per wall
+// contact.
+std::string timestep_warnings(const std::string &law, double restitution, double steps)
+{
+  double t_c;
+  std::string model;
+  if (law == "hooke") {
+    t_c = annulus::hooke_contact_time(1e5, kMass, annulus::hooke_gamma_n(restitution, 1e5, kMass));
+    model = "hooke 1e5 ";
+  } else {
+    // k_H = 2e8 sqrt(R) at the walls' impact_speed of 0.3 m/s; the convex
+    // inner wall's contact is a little shorter than this flat estimate.
+    t_c = annulus::hertz_contact_time(2e8 * std::sqrt(0.5 * kDiameter), kMass, 0.3, restitution);
+    model = "hertz 2e8 ";
+  }
+  return annulus_test::warnings_of(
+      annulus_test::granular_box(0.1, -0.05, 0.1, 1e5, 0.91, t_c / steps, false) +
+      "create_atoms 1 single 0.045 0 0.05 units box\n"
+      "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+      "fix surface all annulus/wall granular " +
+      model + std::to_string(restitution) + " inner 0.0175 outer 0.0725 impact_speed 0.3\nrun 0");
+}
+
+TEST(TimestepWarning, RecommendedSettingsAreQuietForModerateDamping)
+{
+  // dt = t_c/20 of the grain-grain contact gives the walls sqrt(2) x 20 =
+  // 28 steps: measured errors below 0.3% for Hooke e >= 0.5.
+  for (double e : {0.5, 0.79, 0.91, 1.2})
+    EXPECT_EQ(timestep_warnings("hooke", e, 28.3), "") << "e = " << e;
+  EXPECT_EQ(timestep_warnings("hertz", 0.91, 28.3), "");
+}
+
+TEST(TimestepWarning, StrongDampingIsToldItsError)
+{
+  // Hooke e = 0.1: 1% at t_c/35 (measured), so about 1.6% at 28 steps.
+  const std::string hooke = timestep_warnings("hooke", 0.1, 28.3);
+  EXPECT_EQ(count_of(hooke, "WARNING"), 2) << hooke;
+  EXPECT_NE(hooke.find("outer wall in only 28.3 steps"), std::string::npos) << hooke;
+  const double expected =
+      100.0 * annulus::restitution_error_estimate(annulus::NormalLaw::Hooke, 0.1, 28.3);
+  EXPECT_NEAR(expected, 1.56, 0.01);
+  char figure[64];
+  std::snprintf(figure, sizeof(figure), "off by about %.2g%%", expected);
+  EXPECT_NE(hooke.find(figure), std::string::npos) << hooke;
+  // e = 0.2 is still told (about 0.7%); at 50 steps neither is.
+  EXPECT_NE(timestep_warnings("hooke", 0.2, 28.3).find("may be off by"), std::string::npos);
+  EXPECT_EQ(timestep_warnings("hooke", 0.2, 50.0), "");
+  // Hertz e = 0.5 needs t_c/35 for 1%: 28 steps warn.
+  EXPECT_NE(timestep_warnings("hertz", 0.5, 28.3).find("may be off by"), std::string::npos);
 }
 
 }    // namespace

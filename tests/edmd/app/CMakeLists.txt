@@ -26,7 +26,8 @@ add_executable(test_edmd_app
   tests/test_lammps_input.cpp
   tests/test_placement.cpp
   tests/test_runs.cpp
-  tests/test_scene.cpp)
+  tests/test_scene.cpp
+  tests/test_stress.cpp)
 target_link_libraries(test_edmd_app PRIVATE annulus_edmd_app GTest::gtest_main)
 target_compile_definitions(test_edmd_app PRIVATE
   ANNULUS_EDMD_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/../scenes"

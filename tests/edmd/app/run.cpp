@@ -195,6 +195,14 @@ namespace {
     std::vector<Grain> grains_;
   };
 
+  // The log's last line: the events, the largest overlap, the energy balance.
+  std::string end_note(const Engine &engine)
+  {
+    return "end: " + std::to_string(engine.tallies().events) + " events, largest overlap seen " +
+           format_number(engine.max_overlap_seen()) + " sigma, energy balance residual " +
+           format_number(engine.energy_residual());
+  }
+
   void ensure_parent(const std::string &path)
   {
     if (path.empty()) return;
@@ -274,43 +282,62 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   double logged_at = t_start;
   Progress progress(options.progress ? &err : nullptr, t_start, t_end);
   const std::uint64_t events_at_start = engine->tallies().events;
-  for (double t = t_start; t < t_end || equilibrated_pending;) {
-    double stop = t_end;
-    if (samples.pending()) stop = std::min(stop, samples.time());
-    if (logs.pending()) stop = std::min(stop, logs.time());
-    if (equilibrated_pending) stop = std::min(stop, t_eq);
-    if (stop > t) {
-      std::uint64_t budget = UINT64_MAX;
-      if (scene.run.max_events) {
-        const std::uint64_t used = engine->tallies().events - events_at_start;
-        budget = used < scene.run.max_events ? scene.run.max_events - used : 0;
+  // A failed guard (RunFailure: collapse, a grain beyond a wall, a runaway
+  // speed, ...) ends the run with a last log row and a note; the files
+  // written until then stay valid, the final ones are not written.
+  try {
+    for (double t = t_start; t < t_end || equilibrated_pending;) {
+      double stop = t_end;
+      if (samples.pending()) stop = std::min(stop, samples.time());
+      if (logs.pending()) stop = std::min(stop, logs.time());
+      if (equilibrated_pending) stop = std::min(stop, t_eq);
+      if (stop > t) {
+        std::uint64_t budget = UINT64_MAX;
+        if (scene.run.max_events) {
+          const std::uint64_t used = engine->tallies().events - events_at_start;
+          budget = used < scene.run.max_events ? scene.run.max_events - used : 0;
+        }
+        if (!engine->run_until(stop, budget)) {
+          progress.clear();
+          if (!o.snapshot.empty()) write_snapshot(o.snapshot, engine->snapshot());
+          throw std::runtime_error(
+              "run.max_events (" + std::to_string(scene.run.max_events) +
+              ") reached at t = " + format_number(engine->time()) + " s" +
+              (o.snapshot.empty() ? "" : "; snapshot written to " + o.snapshot));
+        }
+        t = stop;
       }
-      if (!engine->run_until(stop, budget)) {
-        progress.clear();
-        if (!o.snapshot.empty()) write_snapshot(o.snapshot, engine->snapshot());
-        throw std::runtime_error("run.max_events (" + std::to_string(scene.run.max_events) +
-                                 ") reached at t = " + format_number(engine->time()) + " s" +
-                                 (o.snapshot.empty() ? "" : "; snapshot written to " + o.snapshot));
+      if (samples.pending() && samples.time() == t) {
+        fields->sample(*engine);
+        samples.advance();
       }
-      t = stop;
-    }
-    if (samples.pending() && samples.time() == t) {
-      fields->sample(*engine);
-      samples.advance();
-    }
-    if (logs.pending() && logs.time() == t) {
-      if (t != logged_at) {
-        progress.clear();
-        log.row(*engine);
+      if (logs.pending() && logs.time() == t) {
+        if (t != logged_at) {
+          progress.clear();
+          engine->check();
+          log.row(*engine);
+        }
+        logged_at = t;
+        logs.advance();
       }
-      logged_at = t;
-      logs.advance();
+      if (equilibrated_pending && t == t_eq) {
+        write_data_file(o.equilibrated_data_file, scene.engine, engine->state_now(), t);
+        equilibrated_pending = false;
+      }
+      progress.update(t);
     }
-    if (equilibrated_pending && t == t_eq) {
-      write_data_file(o.equilibrated_data_file, scene.engine, engine->state_now(), t);
-      equilibrated_pending = false;
-    }
-    progress.update(t);
+    engine->check();
+  } catch (const RunFailure &failure) {
+    progress.clear();
+    log.row(*engine);
+    log.comment(std::string("stopped: ") + failure.what());
+    log.comment(end_note(*engine));
+    const bool equilibrated_written = !equilibrated_pending && !o.equilibrated_data_file.empty();
+    throw std::runtime_error(std::string(failure.what()) + "; the run stopped there: " +
+                             (equilibrated_written
+                                  ? "the log and the equilibrated data file written so far stay"
+                                  : "the log written so far stays") +
+                             " valid; no field, data or snapshot file was written at the end");
   }
   progress.clear();
   if (logged_at != t_end) log.row(*engine);
@@ -318,9 +345,7 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   if (fields) log.comment(fields->write(engine->time()));
   if (!o.data_file.empty()) write_data_file(o.data_file, scene.engine, engine->state_now(), t_end);
   if (!o.snapshot.empty()) write_snapshot(o.snapshot, engine->snapshot());
-  log.comment("end: " + std::to_string(engine->tallies().events) +
-              " events, largest overlap seen " + format_number(engine->max_overlap_seen()) +
-              " sigma");
+  log.comment(end_note(*engine));
 }
 
 }    // namespace annulus::edmd::app

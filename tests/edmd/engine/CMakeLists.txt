@@ -7,6 +7,7 @@ add_executable(test_edmd_engine
   tests/test_boundaries.cpp
   tests/test_bulk.cpp
   tests/test_scenes.cpp
-  tests/test_single_grain.cpp)
+  tests/test_single_grain.cpp
+  tests/test_stress.cpp)
 target_link_libraries(test_edmd_engine PRIVATE annulus_edmd GTest::gtest_main)
 gtest_discover_tests(test_edmd_engine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -214,6 +214,9 @@ struct Engine::Impl {
       require(std::isfinite(e[k]) && e[k] >= 0.0, what.str());
     }
     require(!std::isnan(c.tc), "tc is NaN");
+    require(!std::isnan(c.stall_time), "stall_time is NaN");
+    require(!std::isnan(c.speed_limit) && c.speed_limit != 0.0, "speed_limit must not be 0 or NaN");
+    require(c.overlap_limit > 0.0, "overlap_limit must be > 0");
     if (c.domain == Domain::PeriodicBox) {
       require(c.gravity == 0.0, "gravity must be 0 in a periodic box");
       for (int k = 0; k < 3; ++k) {
@@ -284,6 +287,27 @@ struct Engine::Impl {
     const double speed_scale = std::max(std::sqrt(gravity * sigma), d.peak_speed());
     min_separation_speed = 1e-12 * speed_scale;
     base_acceleration_bound = base_shape == BaseShape::Sine ? base_curvature_bound : gravity;
+  }
+
+  // The speed scale and the guards' limits; in a periodic box (or a static
+  // annulus without gravity) the scale is the rms speed of the initial state.
+  void derive_guards()
+  {
+    speed_scale = 0.0;
+    if (!periodic) speed_scale = std::max(std::sqrt(gravity * sigma), cfg.drive.peak_speed());
+    speed_scale_of_state = !(speed_scale > 0.0);
+    if (speed_scale_of_state) {
+      double sum = 0.0;
+      for (const Motion &m : motion) sum += m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
+      speed_scale = std::sqrt(sum / motion.size());
+    }
+    const bool scaled = std::isfinite(speed_scale) && speed_scale > 0.0;
+    stall_time = cfg.stall_time >= 0.0 ? cfg.stall_time : scaled ? 1e-3 * sigma / speed_scale : 0.0;
+    speed_limit = cfg.speed_limit > 0.0 ? cfg.speed_limit : scaled ? 1e4 * speed_scale : kInf;
+    speed_limit2 = speed_limit * speed_limit;
+    overlap_limit = cfg.overlap_limit;
+    stall_events =
+        cfg.stall_events ? cfg.stall_events : std::max<std::uint64_t>(1000000, 100 * motion.size());
   }
 
   double base_height(double t) const
@@ -594,9 +618,15 @@ struct Engine::Impl {
     }
     const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
     if (Periodic) {
-      dx = minimum_image(dx, box[0], inv_box[0]);
-      dy = minimum_image(dy, box[1], inv_box[1]);
-      dz = minimum_image(dz, box[2], inv_box[2]);
+      // The image is the one nearest at `now`, where the two are neighbours,
+      // not at tm: since the older local clock the relative motion may have
+      // carried them more than half a box (long flights in a dilute gas).
+      // Only the (integer) image depends on now, so a restart predicts the
+      // same bits.
+      const double ahead = now - tm;
+      dx -= box[0] * round_nearest((dx + dvx * ahead) * inv_box[0]);
+      dy -= box[1] * round_nearest((dy + dvy * ahead) * inv_box[1]);
+      dz -= box[2] * round_nearest((dz + dvz * ahead) * inv_box[2]);
     }
     // Computed without branches (the outcome is unpredictable, half the
     // neighbours recede), then selected: receding or tangential (bb >= 0) or
@@ -919,15 +949,18 @@ struct Engine::Impl {
     const __m128d dvx = _mm_sub_pd(_mm_set_pd(b1.vx, b0.vx), _mm_set1_pd(a.vx));
     const __m128d dvy = _mm_sub_pd(_mm_set_pd(b1.vy, b0.vy), _mm_set1_pd(a.vy));
     if (Periodic) {
-      // round_nearest lane by lane.
-      auto image = [](__m128d d, double length, double inverse) {
+      // The image nearest at now, as in pair_time (round_nearest lane by lane).
+      const __m128d ahead = _mm_sub_pd(_mm_set1_pd(now), tm);
+      auto image = [&](__m128d d, __m128d dv, double length, double inverse) {
         const __m128d shift = _mm_set1_pd(kRoundingShift);
-        const __m128d q = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(d, _mm_set1_pd(inverse)), shift), shift);
+        const __m128d ahead_d = _mm_add_pd(d, _mm_mul_pd(dv, ahead));
+        const __m128d q =
+            _mm_sub_pd(_mm_add_pd(_mm_mul_pd(ahead_d, _mm_set1_pd(inverse)), shift), shift);
         return _mm_sub_pd(d, _mm_mul_pd(_mm_set1_pd(length), q));
       };
-      dx = image(dx, box[0], inv_box[0]);
-      dy = image(dy, box[1], inv_box[1]);
-      dz = image(dz, box[2], inv_box[2]);
+      dx = image(dx, dvx, box[0], inv_box[0]);
+      dy = image(dy, dvy, box[1], inv_box[1]);
+      dz = image(dz, dvz, box[2], inv_box[2]);
     }
     auto dot = [](__m128d x0, __m128d y0, __m128d z0, __m128d x1, __m128d y1, __m128d z1) {
       return _mm_add_pd(_mm_add_pd(_mm_mul_pd(x0, x1), _mm_mul_pd(y0, y1)), _mm_mul_pd(z0, z1));
@@ -1025,16 +1058,25 @@ struct Engine::Impl {
     return tc > 0.0 && t - p.t_last_collision < tc;
   }
 
-  void note_overlap(double overlap)
+  // Overlap of grain a with grain b or (b < 0) with the boundary `with`.
+  void note_overlap(double overlap, int a, int b, Kind with)
   {
     const double relative = overlap / sigma;
-    if (relative > max_overlap) max_overlap = relative;
+    if (relative > max_overlap) {
+      max_overlap = relative;
+      if (relative > overlap_limit) overlap_failure(relative, a, b, with);
+    }
   }
 
-  // After its velocity changed: wrap, new cell, new crossing.
-  void after_collision(int i, double t)
+  // After its velocity changed in a collision with grain `partner` or (< 0)
+  // the boundary `with`: guards, wrap, new cell, new crossing.
+  void after_collision(int i, double t, Kind with, int partner)
   {
     Motion &p = motion[i];
+    // A speed below the limit (not NaN) keeps every later position and event
+    // time finite; check() looks at the positions.
+    const double speed2 = p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
+    if (!(speed2 <= speed_limit2)) motion_failure(i, t, with, partner, std::sqrt(speed2));
     ++p.collisions;
     grains[i].t_last_collision = t;
     if (periodic) {
@@ -1060,7 +1102,7 @@ struct Engine::Impl {
       dz = minimum_image(dz, box[2], inv_box[2]);
     }
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-    note_overlap(sigma - r);
+    note_overlap(sigma - r, ia, ib, Kind::Pair);
     const double nx = dx / r, ny = dy / r, nz = dz / r;
     const double approach = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny + (a.vz - b.vz) * nz;
     double e = cfg.e_grain;
@@ -1080,8 +1122,8 @@ struct Engine::Impl {
       tallies.grain_virial += mass * j * r;
     }
     ++tallies.grain_collisions;
-    after_collision(ia, t);
-    after_collision(ib, t);
+    after_collision(ia, t, Kind::Pair, ib);
+    after_collision(ib, t, Kind::Pair, ia);
     predict_collisions(ia, t);
     predict_collisions(ib, t);
     schedule(ia);
@@ -1130,12 +1172,12 @@ struct Engine::Impl {
           std::sqrt(std::max(p.vx * p.vx + p.vy * p.vy - normal * normal, 0.0));
       const double floor_speed = std::max(min_separation_speed, 1e-7 * tangential);
       if (g.kind == Kind::Inner) {
-        note_overlap(inner_contact - r);
+        note_overlap(inner_contact - r, i, -1, Kind::Inner);
         tallies.dissipated_inner +=
             reflect(p, nx, ny, 0.0, 0.0, restitution(cfg.e_inner), floor_speed);
         ++tallies.inner_collisions;
       } else {
-        note_overlap(r - outer_contact);
+        note_overlap(r - outer_contact, i, -1, Kind::Outer);
         tallies.dissipated_outer +=
             reflect(p, nx, ny, 0.0, 0.0, restitution(cfg.e_outer), floor_speed);
         ++tallies.outer_collisions;
@@ -1143,14 +1185,14 @@ struct Engine::Impl {
       break;
     }
     case Kind::Lid:
-      note_overlap(p.z - lid_contact);
+      note_overlap(p.z - lid_contact, i, -1, Kind::Lid);
       tallies.dissipated_lid +=
           reflect(p, 0.0, 0.0, -1.0, 0.0, restitution(cfg.e_lid), min_separation_speed);
       ++tallies.lid_collisions;
       break;
     case Kind::Base: {
       const double depth = base_height(t) + half_sigma - p.z;
-      note_overlap(depth);
+      note_overlap(depth, i, -1, Kind::Base);
       // A grain left inside the base by round-off must get out before the
       // base (or gravity) catches it again: twice the escape speed from that
       // depth against the largest relative acceleration.
@@ -1166,7 +1208,7 @@ struct Engine::Impl {
     default:
       break;
     }
-    after_collision(i, t);
+    after_collision(i, t, g.kind, -1);
     predict_collisions(i, t);
     schedule(i);
   }
@@ -1267,11 +1309,15 @@ struct Engine::Impl {
       link(static_cast<int>(i));
     }
     check_overlaps(now);
+    derive_guards();
     heap.reset(static_cast<int>(grains.size()));
     for (std::size_t i = 0; i < grains.size(); ++i) {
       predict_collisions(static_cast<int>(i), time);
       schedule(static_cast<int>(i));
     }
+    start_energy = kinetic() + potential();
+    start_tallies = tallies;
+    take_checkpoint();
   }
 
   // Throws naming grain i, its position and the problem.
@@ -1282,63 +1328,366 @@ struct Engine::Impl {
     fail(particle_message(i, what.str()));
   }
 
+  // What is wrong with grain s at time() (a static string), or null: a
+  // position beyond a boundary by more than `tolerance` (absolute), or (at
+  // run time) a value that is not finite.
+  const char *domain_problem(const ParticleState &s, const Motion &m, double tolerance) const
+  {
+    if (!std::isfinite(s.x + s.y + s.z + s.vx + s.vy + s.vz))
+      return "has a position or velocity that is not finite";
+    if (periodic) {
+      // The stored positions (wrapped at every collision), not the
+      // extrapolated ones, which state_at wraps.
+      const double c[3] = {m.x, m.y, m.z};
+      for (int k = 0; k < 3; ++k)
+        if (!(c[k] >= 0.0 && c[k] < box[k])) return "lies outside the periodic box";
+      return nullptr;
+    }
+    const double r = std::hypot(s.x, s.y);
+    if (!(r <= outer_contact + tolerance)) return "overlaps or lies outside the outer wall";
+    if (has_inner && !(r >= inner_contact - tolerance))
+      return "overlaps or lies inside the inner wall";
+    if (!(s.z - half_sigma >= base_height(time) - tolerance))
+      return "overlaps or lies below the base";
+    if (has_lid && !(s.z <= lid_contact + tolerance)) return "overlaps or lies above the lid";
+    return nullptr;
+  }
+
   void check_domain(const std::vector<ParticleState> &now) const
   {
-    const double tol = kInputTolerance * sigma;
     for (std::size_t i = 0; i < now.size(); ++i) {
-      if (periodic) {
-        // The stored positions (wrapped at every collision), not the
-        // extrapolated ones, which state_at wraps.
-        const Motion &m = motion[i];
-        const double c[3] = {m.x, m.y, m.z};
-        for (int k = 0; k < 3; ++k)
-          if (!(c[k] >= 0.0 && c[k] < box[k]))
-            reject(i, m.x, m.y, m.z, "lies outside the periodic box");
-        continue;
-      }
       const ParticleState &s = now[i];
-      const double r = std::hypot(s.x, s.y);
-      if (!(r <= outer_contact + tol))
-        reject(i, s.x, s.y, s.z, "overlaps or lies outside the outer wall");
-      if (has_inner && !(r >= inner_contact - tol))
-        reject(i, s.x, s.y, s.z, "overlaps or lies inside the inner wall");
-      if (!(s.z - half_sigma >= base_height(time) - tol))
-        reject(i, s.x, s.y, s.z, "overlaps or lies below the base");
-      if (has_lid && !(s.z <= lid_contact + tol))
-        reject(i, s.x, s.y, s.z, "overlaps or lies above the lid");
+      if (const char *problem = domain_problem(s, motion[i], kInputTolerance * sigma))
+        reject(i, s.x, s.y, s.z, problem);
     }
   }
 
-  void check_overlaps(const std::vector<ParticleState> &now) const
+  struct Overlap {
+    std::size_t i, j;
+    double distance;
+  };
+
+  // The first pair of grains closer than sigma (1 - relative), from their
+  // cells.
+  bool find_overlap(const std::vector<ParticleState> &now, double relative, Overlap &found) const
   {
-    const double limit = sigma2 * (1.0 - kInputTolerance) * (1.0 - kInputTolerance);
+    const double limit = sigma2 * (1.0 - relative) * (1.0 - relative);
     for (std::size_t i = 0; i < grains.size(); ++i) {
       const Grain &p = grains[i];
+      bool hit = false;
       for_neighbour_cells(p, -1, 0, [&](int cell) {
-        for (int k = 0; k < cell_size(cell); ++k) {
+        for (int k = 0; k < cell_size(cell) && !hit; ++k) {
           const int j = cell_begin(cell)[k];
           if (static_cast<std::size_t>(j) <= i) continue;
           double d[3] = {now[j].x - now[i].x, now[j].y - now[i].y, now[j].z - now[i].z};
           if (periodic)
-            for (int k = 0; k < 3; ++k) d[k] = minimum_image(d[k], box[k], inv_box[k]);
+            for (int a = 0; a < 3; ++a) d[a] = minimum_image(d[a], box[a], inv_box[a]);
           const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
           if (r2 < limit) {
-            std::ostringstream what;
-            what << "overlaps particle " << j << " (distance " << std::sqrt(r2) << ", diameter "
-                 << sigma << ")";
-            fail(particle_message(i, what.str()));
+            found = {i, static_cast<std::size_t>(j), std::sqrt(r2)};
+            hit = true;
           }
         }
       });
+      if (hit) return true;
+    }
+    return false;
+  }
+
+  void check_overlaps(const std::vector<ParticleState> &now) const
+  {
+    Overlap o{};
+    if (find_overlap(now, kInputTolerance, o)) {
+      std::ostringstream what;
+      what << "overlaps particle " << o.j << " (distance " << o.distance << ", diameter " << sigma
+           << ")";
+      fail(particle_message(o.i, what.str()));
     }
   }
+
+  // ------------------------------------------------------------- guards --
+
+  std::vector<ParticleState> states_now() const
+  {
+    std::vector<ParticleState> now(grains.size());
+    for (std::size_t i = 0; i < now.size(); ++i) now[i] = state_at(static_cast<int>(i), time);
+    return now;
+  }
+
+  double kinetic() const
+  {
+    double sum = 0.0;
+    for (const Motion &p : motion) {
+      const double vz = p.vz - gravity * (time - p.t);
+      sum += p.vx * p.vx + p.vy * p.vy + vz * vz;
+    }
+    return 0.5 * mass * sum;
+  }
+
+  double potential() const
+  {
+    if (gravity == 0.0) return 0.0;
+    double sum = 0.0;
+    for (const Motion &p : motion) {
+      const double dt = time - p.t;
+      sum += p.z + (p.vz - 0.5 * gravity * dt) * dt;
+    }
+    return mass * gravity * sum;
+  }
+
+  double energy_residual() const
+  {
+    const double energy = kinetic() + potential();
+    const Tallies &a = start_tallies, &b = tallies;
+    const double work = b.work_base - a.work_base;
+    const double lost[] = {
+        b.dissipated_grain - a.dissipated_grain, b.dissipated_base - a.dissipated_base,
+        b.dissipated_inner - a.dissipated_inner, b.dissipated_outer - a.dissipated_outer,
+        b.dissipated_lid - a.dissipated_lid};
+    double dissipated = 0.0, scale = std::fabs(start_energy) + std::fabs(energy) + std::fabs(work);
+    for (double d : lost) {
+      dissipated += d;
+      scale += std::fabs(d);
+    }
+    const double residual = energy - start_energy - (work - dissipated);
+    return scale > 0.0 ? residual / scale : residual;
+  }
+
+  std::string time_text() const
+  {
+    std::ostringstream out;
+    out << "t = " << time << " s";
+    return out.str();
+  }
+
+  static const char *boundary_name(Kind kind)
+  {
+    switch (kind) {
+    case Kind::Inner:
+      return "the inner wall";
+    case Kind::Outer:
+      return "the outer wall";
+    case Kind::Base:
+      return "the base";
+    case Kind::Lid:
+      return "the lid";
+    default:
+      return "nothing";
+    }
+  }
+
+  std::string partner_name(Kind kind, int partner) const
+  {
+    if (kind == Kind::Pair && partner >= 0) return "particle " + std::to_string(partner);
+    return boundary_name(kind);
+  }
+
+  // The boundaries whose restitution exceeds 1, e.g. "outer 1.5, base 1.2".
+  std::string heating_boundaries() const
+  {
+    std::ostringstream out;
+    const char *names[] = {"base", "inner", "outer", "lid"};
+    const double e[] = {periodic ? 0.0 : cfg.e_base, has_inner ? cfg.e_inner : 0.0,
+                        periodic ? 0.0 : cfg.e_outer, has_lid ? cfg.e_lid : 0.0};
+    for (int k = 0; k < 4; ++k)
+      if (e[k] > 1.0) out << (out.tellp() > 0 ? ", " : "") << names[k] << " " << e[k];
+    return out.str();
+  }
+
+  // Records the first failure of an event; run_until throws it once the
+  // event is complete.
+  void flag(const std::string &what, std::vector<std::size_t> particles)
+  {
+    if (failed) return;
+    failed = true;
+    failure = "edmd engine: " + what;
+    failure_particles = std::move(particles);
+    events_since_check = stall_events - 1;    // run_until checks at the end of the event
+  }
+
+  [[noreturn]] __attribute__((cold, noinline)) void throw_failure() const
+  {
+    throw RunFailure(failure, time, failure_particles);
+  }
+
+  __attribute__((cold, noinline)) void overlap_failure(double relative, int a, int b, Kind with)
+  {
+    std::ostringstream what;
+    if (b >= 0) {
+      what << "particles " << a << " and " << b << " overlap by " << relative << " sigma at "
+           << time_text();
+    } else {
+      what << "particle " << a << " is " << relative << " sigma beyond " << boundary_name(with)
+           << " at " << time_text() << " (a grain escaping the container)";
+    }
+    what << ", more than overlap_limit = " << overlap_limit
+         << " sigma: the event times have lost their precision";
+    flag(what.str(), b >= 0 ? std::vector<std::size_t>{std::size_t(a), std::size_t(b)}
+                            : std::vector<std::size_t>{std::size_t(a)});
+  }
+
+  __attribute__((cold, noinline)) void motion_failure(int i, double t, Kind with, int partner,
+                                                      double speed)
+  {
+    std::ostringstream what;
+    what << "particle " << i << " after its collision with " << partner_name(with, partner)
+         << " at t = " << t << " s ";
+    if (!std::isfinite(speed) || !std::isfinite(motion[i].x + motion[i].y + motion[i].z)) {
+      what << "has a position or velocity that is not finite";
+    } else {
+      what << "moves at speed " << speed << ", faster than the speed limit " << speed_limit;
+      if (!(cfg.speed_limit > 0.0))
+        what << " (10^4 times the speed scale " << speed_scale
+             << (speed_scale_of_state
+                     ? ", the initial rms speed)"
+                     : ", the larger of sqrt(g sigma) and the drive's peak speed)");
+    }
+    const std::string heating = heating_boundaries();
+    if (!heating.empty())
+      what << ": runaway heating by the restitutions above 1 (" << heating
+           << "), which inject energy faster than the grains dissipate it";
+    flag(what.str(), partner >= 0 ? std::vector<std::size_t>{std::size_t(i), std::size_t(partner)}
+                                  : std::vector<std::size_t>{std::size_t(i)});
+  }
+
+  // The calendar's next time is not a number (possible only without a speed
+  // limit): reported instead of ending the run.
+  [[noreturn]] __attribute__((cold, noinline)) void calendar_failure()
+  {
+    prediction_failure(heap.top());
+    throw_failure();
+  }
+
+  __attribute__((cold, noinline)) void prediction_failure(int i)
+  {
+    std::ostringstream what;
+    what << "particle " << i << " at " << time_text()
+         << ": its next event time is not a number (position and velocity (" << motion[i].x << ", "
+         << motion[i].y << ", " << motion[i].z << "), (" << motion[i].vx << ", " << motion[i].vy
+         << ", " << motion[i].vz << "))";
+    flag(what.str(), {std::size_t(i)});
+  }
+
+  void take_checkpoint()
+  {
+    check_time = time;
+    check_tallies = tallies;
+    events_since_check = 0;
+    check_collisions.resize(motion.size());
+    for (std::size_t i = 0; i < motion.size(); ++i) check_collisions[i] = motion[i].collisions;
+  }
+
+  // Every stall_events events: the clock must have moved on by stall_time,
+  // and the state must pass check().
+  __attribute__((noinline)) void check_progress()
+  {
+    if (failed) throw_failure();
+    const double advanced = time - check_time;
+    if (stall_time > 0.0 && !(advanced >= stall_time)) stall_failure(advanced);
+    check_state();
+    take_checkpoint();
+  }
+
+  [[noreturn]] __attribute__((cold, noinline)) void stall_failure(double advanced) const
+  {
+    // The grains that collided most since the last check, most first.
+    std::vector<std::size_t> order(motion.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto count = [&](std::size_t i) { return motion[i].collisions - check_collisions[i]; };
+    const std::size_t shown = std::min<std::size_t>(5, order.size());
+    std::partial_sort(order.begin(), order.begin() + shown, order.end(),
+                      [&](std::size_t a, std::size_t b) {
+                        return count(a) > count(b) || (count(a) == count(b) && a < b);
+                      });
+    // Only those that collided at least a hundredth as often as the first.
+    std::size_t kept = 0;
+    while (kept < shown && count(order[kept]) > 0 && 100 * count(order[kept]) >= count(order[0]))
+      ++kept;
+    order.resize(kept);
+    const Tallies &a = check_tallies, &b = tallies;
+    std::ostringstream what;
+    what << "the clock has stalled at " << time_text() << ": the last " << events_since_check
+         << " events advanced it by " << advanced << " s, less than stall_time = " << stall_time
+         << " s; collisions since t = " << check_time
+         << " s: " << b.grain_collisions - a.grain_collisions << " grain-grain, "
+         << b.base_collisions - a.base_collisions << " base, "
+         << b.inner_collisions - a.inner_collisions << " inner wall, "
+         << b.outer_collisions - a.outer_collisions << " outer wall, "
+         << b.lid_collisions - a.lid_collisions << " lid; the grains colliding most:";
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::size_t i = order[k];
+      const Grain &g = grains[i];
+      what << (k ? ", " : " ") << "particle " << i << " (" << count(i) << " collisions, next with "
+           << partner_name(g.kind, g.partner) << ")";
+    }
+    const std::string heating = heating_boundaries();
+    if (tc == 0.0)
+      what << "; inelastic collapse: the TC model is off (tc = 0), give tc a positive value (its "
+              "default) to make collisions in quick succession elastic";
+    else if (!heating.empty())
+      what << "; restitutions above 1 (" << heating << ") may be heating the grains without bound";
+    else
+      what << "; the collisions come faster than the TC model (tc = " << tc
+           << " s) resolves: a jammed or overdriven bed";
+    throw RunFailure("edmd engine: " + what.str(), time, order);
+  }
+
+  void check_state() const
+  {
+    const std::vector<ParticleState> now = states_now();
+    const double tolerance = overlap_limit * sigma;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      if (const char *problem = domain_problem(now[i], motion[i], tolerance)) {
+        std::ostringstream what;
+        what << "particle " << i << " at " << time_text() << " at (" << now[i].x << ", " << now[i].y
+             << ", " << now[i].z << ") " << problem << " (tolerance " << overlap_limit << " sigma)";
+        throw RunFailure("edmd engine: " + what.str(), time, {i});
+      }
+    }
+    Overlap o{};
+    if (find_overlap(now, overlap_limit, o)) {
+      std::ostringstream what;
+      what << "particles " << o.i << " and " << o.j << " overlap at " << time_text()
+           << " (distance " << o.distance << ", diameter " << sigma
+           << ", more than overlap_limit = " << overlap_limit << " sigma)";
+      throw RunFailure("edmd engine: " + what.str(), time, {o.i, o.j});
+    }
+    const double residual = energy_residual();
+    if (!(std::fabs(residual) <= Engine::kEnergyTolerance)) {
+      std::ostringstream what;
+      what << "the energy balance does not close at " << time_text()
+           << ": E - E(start) - (W_base - "
+              "dissipation) is "
+           << residual << " of the energies involved (tolerance " << Engine::kEnergyTolerance
+           << "; kinetic energy " << kinetic() << " J)";
+      throw RunFailure("edmd engine: " + what.str(), time, {});
+    }
+  }
+
+  // Guards (EngineConfig), kept after the members the events use: derived limits, the state at the
+  // last stall check, the first failure found during an event, and the energy at the start.
+  bool speed_scale_of_state = false;
+  double speed_scale = 0.0, stall_time = 0.0, speed_limit = kInf, speed_limit2 = kInf;
+  double overlap_limit = 0.0;
+  std::uint64_t stall_events = 0, events_since_check = 0;
+  double check_time = 0.0;
+  Tallies check_tallies;
+  std::vector<std::uint64_t> check_collisions;
+  bool failed = false;
+  std::string failure;
+  std::vector<std::size_t> failure_particles;
+  double start_energy = 0.0;
+  Tallies start_tallies;
 
   bool run_until(double t_end, std::uint64_t max_events)
   {
     std::uint64_t done = 0;
     for (;;) {
       const double t = heap.top_time();
-      if (!(t < t_end)) break;
+      if (!(t < t_end)) {
+        if (std::isnan(t)) calendar_failure();
+        break;
+      }
       if (done >= max_events) return false;
       const int i = heap.top();
       // The next event is most often one of the top's children's: start
@@ -1368,6 +1717,7 @@ struct Engine::Impl {
       }
       ++tallies.events;
       ++done;
+      if (++events_since_check >= stall_events) check_progress();
     }
     if (t_end > time) time = t_end;
     return true;
@@ -1453,23 +1803,22 @@ Snapshot Engine::snapshot() const
 
 double Engine::kinetic_energy() const
 {
-  double sum = 0.0;
-  for (const Motion &p : impl_->motion) {
-    const double vz = p.vz - impl_->gravity * (impl_->time - p.t);
-    sum += p.vx * p.vx + p.vy * p.vy + vz * vz;
-  }
-  return 0.5 * impl_->mass * sum;
+  return impl_->kinetic();
 }
 
 double Engine::potential_energy() const
 {
-  if (impl_->gravity == 0.0) return 0.0;
-  double sum = 0.0;
-  for (const Motion &p : impl_->motion) {
-    const double dt = impl_->time - p.t;
-    sum += p.z + (p.vz - 0.5 * impl_->gravity * dt) * dt;
-  }
-  return impl_->mass * impl_->gravity * sum;
+  return impl_->potential();
+}
+
+void Engine::check() const
+{
+  impl_->check_state();
+}
+
+double Engine::energy_residual() const
+{
+  return impl_->energy_residual();
 }
 
 double Engine::max_overlap_seen() const

@@ -10,6 +10,9 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace annulus::edmd {
@@ -44,6 +47,40 @@ struct EngineConfig {
   // TC model: a collision is elastic when either partner (a boundary never
   // counts as a partner) collided less than tc ago. 0 disables it.
   double tc = 0.0;    // the engine documents and applies its default when negative
+
+  // Guards of a run (docs/annulus_edmd.rst, "Stress runs and failure modes"):
+  // run_until throws RunFailure when one trips. v_ref, the speed scale, is the
+  // larger of sqrt(g sigma) and the drive's peak speed (the initial rms speed
+  // when both are 0).
+  // Stall: every stall_events events (0: max(1e6, 100 N)) the clock must have
+  // advanced by stall_time (negative: 1e-3 sigma / v_ref; 0: no check).
+  std::uint64_t stall_events = 0;
+  double stall_time = -1.0;
+  // No grain faster than speed_limit after a collision (negative: 1e4 v_ref;
+  // infinite: no check).
+  double speed_limit = -1.0;
+  // Largest overlap (in sigma) of two grains or of a grain with a boundary at
+  // any event, and in check().
+  double overlap_limit = 1e-8;
+};
+
+// A run that cannot go on correctly: inelastic collapse or another stall, a
+// grain beyond a boundary or overlapping another, a runaway speed, a
+// non-finite value. The engine is left at the last fully processed event
+// (time()): its state and tallies may still be read (and written to a file),
+// but it should not be run further.
+class RunFailure : public std::runtime_error {
+ public:
+  RunFailure(const std::string &what, double time, std::vector<std::size_t> particles) :
+      std::runtime_error(what), time_(time), particles_(std::move(particles))
+  {}
+  double time() const { return time_; }
+  // The grains involved, most involved first.
+  const std::vector<std::size_t> &particles() const { return particles_; }
+
+ private:
+  double time_;
+  std::vector<std::size_t> particles_;
 };
 
 // Per-particle state. Positions are stored at the particle's local time
@@ -93,8 +130,22 @@ class Engine {
 
   // Processes every event before t_end, then sets time() = t_end (particles
   // keep their local clocks). Returns false if max_events was reached first;
-  // time() is then the time of the last processed event.
+  // time() is then the time of the last processed event. Throws RunFailure
+  // when a guard of EngineConfig trips: at the event for speeds and
+  // overlaps, at the next stall check (every stall_events events) for a
+  // stall; check() runs at every stall check too.
   bool run_until(double t_end, std::uint64_t max_events = UINT64_MAX);
+
+  // Throws RunFailure naming the grain(s) when a position or velocity is not
+  // finite, a grain lies beyond a boundary or overlaps another grain by more
+  // than overlap_limit, or the energy balance is off by more than
+  // kEnergyTolerance (energy_residual()).
+  void check() const;
+  // E(t) - E(start) - (W_base - sum of the dissipations since the start),
+  // relative to the energies involved (|E(start)| + |E(t)| + |W| + sum |D|);
+  // the start is the construction of this engine.
+  double energy_residual() const;
+  static constexpr double kEnergyTolerance = 1e-9;
 
   double time() const;
   const EngineConfig &config() const;

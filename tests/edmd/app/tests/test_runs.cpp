@@ -12,14 +12,6 @@
 namespace annulus::edmd::app::testing {
 namespace {
 
-  std::vector<std::string> lines_of(const std::string &path)
-  {
-    std::istringstream in(read_text(path));
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  }
-
   size_t data_rows(const std::vector<std::string> &lines)
   {
     return std::count_if(lines.begin(), lines.end(),

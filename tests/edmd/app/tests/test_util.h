@@ -47,6 +47,14 @@ inline std::string read_text(const std::string &path)
   return s.str();
 }
 
+inline std::vector<std::string> lines_of(const std::string &path)
+{
+  std::istringstream in(read_text(path));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
 struct ProgramResult {
   int status;
   std::string out, err;

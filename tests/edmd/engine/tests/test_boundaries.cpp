@@ -146,11 +146,13 @@ namespace {
     EXPECT_LE(t.base_collisions, duration / (c.e_base * c.tc) + 100);
     EXPECT_GT(engine.state_now()[0].z, 0.5 * kSigma - 1e-12);
 
-    // Without it the same run collapses: the event budget runs out.
+    // Without it the same run collapses: the clock stalls, which the engine
+    // reports at a stall check (every 1e6 events).
     c.tc = 0.0;
     Engine collapsing(c, start);
-    EXPECT_FALSE(collapsing.run_until(duration, 2000000));
+    EXPECT_THROW(collapsing.run_until(duration, 2000000), RunFailure);
     EXPECT_LT(collapsing.time(), 1.0);
+    EXPECT_EQ(collapsing.tallies().events % 1000000, 0u);
   }
 
   TEST(TcModel, DefaultFollowsTheBeadScale)

@@ -91,6 +91,9 @@ namespace {
   // keeps advancing over 1e7 events: with TC no inelastic collapse freezes
   // the clock. A healthy run covers 0.6 s or more per 1e6 events (measured); a
   // collapse would cover next to nothing, so 0.1 s per 1e6 events is the bound.
+  // Over the long run the energy balance stays closed to round-off (below
+  // 1e-12 measured, 1e-11 asked), every grain stays inside and overlaps stay
+  // at round-off.
   TEST(Annulus, DissipativeFourLayersDoNotStall)
   {
     const EngineConfig c = reference_annulus(0.2, 0.2);
@@ -100,8 +103,10 @@ namespace {
       const double before = engine.time();
       EXPECT_FALSE(engine.run_until(kInf, 1000000));
       EXPECT_GT(engine.time() - before, 0.1) << "chunk " << chunk;
+      EXPECT_LT(std::fabs(engine.energy_residual()), 1e-11) << "chunk " << chunk;
+      EXPECT_NO_THROW(engine.check()) << "chunk " << chunk;
     }
-    EXPECT_LT(engine.max_overlap_seen(), 1e-9);
+    EXPECT_LT(engine.max_overlap_seen(), 1e-10);
     EXPECT_GT(engine.tallies().tc_elastic, 0u);
   }
 
