@@ -449,7 +449,8 @@ struct Engine::Impl {
     const Neighbours &nz = plane_axis == 2 ? single : neighbours[2][p.cz];
     const int sy = n[0], sz = n[0] * n[1];
     if (nx.count == 3 && ny.count == 3 && nz.count == 3) {
-      auto row = [&](int a, int b) {
+      auto row = [&](int a, int b) __attribute__((always_inline))
+      {
         const int r = nz.c[a] * sz + ny.c[b] * sy;
         visit(r + nx.c[0]);
         visit(r + nx.c[1]);
@@ -472,7 +473,8 @@ struct Engine::Impl {
       const int base = axes[fixed]->c[0] * strides[fixed];
       const int u0 = axes[u]->c[0] * strides[u], u1 = axes[u]->c[1] * strides[u],
                 u2 = axes[u]->c[2] * strides[u];
-      auto row = [&](int a) {
+      auto row = [&](int a) __attribute__((always_inline))
+      {
         const int r = base + axes[v]->c[a] * strides[v];
         visit(r + u0);
         visit(r + u1);
@@ -883,8 +885,9 @@ struct Engine::Impl {
     int *buffer = candidates.data();
     int count = 0;
     const int *blocks = this->blocks();
-    auto copy_whole = [&](auto size) {    // size: the block size, a constant
-      for_cells([&](int cell) {
+    auto copy_whole = [&](auto size) __attribute__((always_inline))
+    {    // size: the block size, a constant
+      for_cells([&](int cell) __attribute__((always_inline)) {
         const int *block = blocks + size * static_cast<std::size_t>(cell);
         __builtin_memcpy(buffer + count, block + 1, (size - 1) * sizeof(int));
         count += block[0];
