@@ -129,7 +129,7 @@ def stock_input(text, template):
 
 # --------------------------------------------------------------------------
 
-def weighted_temperature(soft, hard, np, xc):
+def weighted_temperature(soft, hard, np):
     """T_z(z) of the two runs compared row by row with the rows weighted by
     the reference's packing fraction eta(z): the relative L2 difference, the
     same for the combined standard errors, and for the reference's alone.
@@ -273,7 +273,7 @@ def main():
         cpu, _ = timed_run(command, out, os.path.join(seed_dir, "run.out"))
         run = plot_module.DataSet(os.path.join(seed_dir, "fields.txt"))
         fields = {c["name"]: c for c in xc.field_comparisons(run, hard, np)[0]}
-        tw, tw_noise, _ = weighted_temperature(run, hard, np, xc)
+        tw, tw_noise, _ = weighted_temperature(run, hard, np)
         floor.append({"seed": seed, "eta_z": fields["eta(z)"]["l2"],
                       "eta_z_noise": fields["eta(z)"]["l2_error"], "T_z": tw,
                       "T_z_noise": tw_noise})
@@ -350,7 +350,7 @@ def main():
             rows = xc.table_rows(log, "Step")
             span = rows[-1]["Time"] - rows[0]["Time"]
             row["work_z"] = math.nan    # stock walls tally no energy
-        tw, tw_noise, tw_ref = weighted_temperature(soft, hard, np, xc)
+        tw, tw_noise, tw_ref = weighted_temperature(soft, hard, np)
         row.update({"eta_z": fields["eta(z)"]["l2"],
                     "eta_z_noise": fields["eta(z)"]["l2_error"],
                     "eta_z_ref_noise": reference_noise(soft, hard, np),
