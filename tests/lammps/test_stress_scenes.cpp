@@ -183,6 +183,23 @@ TEST(EnergyCheck, StopsWhenTheEnergyIsNotFinite)
 
 /* ---- grains started overlapping, violent drive, dense bed ------------- */
 
+// The monolayer's beads, walls and base, with 200 grains created at random
+// between heights z_lo and z_hi (create_atoms random with `options`).
+std::string random_monolayer_scene(double z_lo, double z_hi, const std::string &options)
+{
+  char fill[512];
+  std::snprintf(fill, sizeof(fill),
+                "region outer_fill cylinder z 0 0 0.0695 %g %g\n"
+                "region inner_fill cylinder z 0 0 0.0205 %g %g side out\n"
+                "region fill intersect 2 outer_fill inner_fill\n"
+                "create_atoms 1 random 200 8231 fill%s\n",
+                z_lo, z_hi, z_lo, z_hi, options.c_str());
+  return granular_box(0.08, -0.01, 0.3, 1e5, 0.91, grain_contact_time(1e5) / 20.0) + fill +
+         "set type 1 diameter 0.005\nset type 1 mass 1.874e-4\n"
+         "fix base all annulus/base granular hooke 1e5 0.91 drive sawtooth 1.12e-3 50\n"
+         "fix walls all annulus/wall granular hooke 1e5 0.79 inner 0.0175 outer 0.0725\n";
+}
+
 TEST(StressScene, OverlappingStartIsWarnedAndLosesNothing)
 {
   // 200 grains dropped at random into a 7 mm layer with no overlap test: they
@@ -190,16 +207,7 @@ TEST(StressScene, OverlappingStartIsWarnedAndLosesNothing)
   // go on or stop with an error naming the grain that crossed a surface;
   // either way it was warned of, and no grain is lost or NaN.
   LammpsSession lmp;
-  const std::string lines =
-      granular_box(0.08, -0.01, 0.3, 1e5, 0.91, grain_contact_time(1e5) / 20.0) +
-      "region outer_fill cylinder z 0 0 0.0695 0.002 0.009\n"
-      "region inner_fill cylinder z 0 0 0.0205 0.002 0.009 side out\n"
-      "region fill intersect 2 outer_fill inner_fill\n"
-      "create_atoms 1 random 200 8231 fill\n"
-      "set type 1 diameter 0.005\nset type 1 mass 1.874e-4\n"
-      "fix base all annulus/base granular hooke 1e5 0.91 drive sawtooth 1.12e-3 50\n"
-      "fix walls all annulus/wall granular hooke 1e5 0.79 inner 0.0175 outer 0.0725\n"
-      "run 20000\n";
+  const std::string lines = random_monolayer_scene(0.002, 0.009, "") + "run 20000\n";
   std::string warnings, error;
   try {
     warnings = run_logged(lmp, lines);
@@ -228,15 +236,7 @@ TEST(StressScene, OverlappingGrainsAboveTheBaseSeparateWithoutEnergyCreated)
   // goes on.
   LammpsSession lmp;
   const std::string lines =
-      granular_box(0.08, -0.01, 0.3, 1e5, 0.91, grain_contact_time(1e5) / 20.0) +
-      "region outer_fill cylinder z 0 0 0.0695 0.003 0.010\n"
-      "region inner_fill cylinder z 0 0 0.0205 0.003 0.010 side out\n"
-      "region fill intersect 2 outer_fill inner_fill\n"
-      "create_atoms 1 random 200 8231 fill overlap 0.00497 maxtry 1000\n"
-      "set type 1 diameter 0.005\nset type 1 mass 1.874e-4\n"
-      "fix base all annulus/base granular hooke 1e5 0.91 drive sawtooth 1.12e-3 50\n"
-      "fix walls all annulus/wall granular hooke 1e5 0.79 inner 0.0175 outer 0.0725\n"
-      "run 0\n";
+      random_monolayer_scene(0.003, 0.010, " overlap 0.00497 maxtry 1000") + "run 0\n";
   lmp.run(lines);
   // Over twice the energy check's tolerance (1% of the grains' weight x
   // diameter at rest): left uncounted, its release would warn.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 namespace annulus::edmd::testing {
@@ -54,6 +55,19 @@ namespace {
     return true;
   }
 
+  // Runs up to `events` events expecting a RunFailure, and returns it; the
+  // test fails, with the time reached, when the run goes through.
+  std::optional<RunFailure> run_expecting_failure(Engine &engine, std::uint64_t events)
+  {
+    try {
+      engine.run_until(kInf, events);
+    } catch (const RunFailure &f) {
+      return f;
+    }
+    ADD_FAILURE() << "no failure reported, t = " << engine.time();
+    return std::nullopt;
+  }
+
   // --------------------------------------------------- inelastic collapse --
 
   class Collapse : public ::testing::TestWithParam<double> {};
@@ -70,18 +84,16 @@ namespace {
     c.e_grain = GetParam();
     c.tc = 0.0;
     Engine engine(c, bed(c, 2644));
-    try {
-      engine.run_until(kInf, 10000000);
-      FAIL() << "no collapse reported, t = " << engine.time();
-    } catch (const RunFailure &f) {
-      const std::string what = f.what();
-      EXPECT_TRUE(contains(what, "the clock has stalled at t = ")) << what;
-      EXPECT_TRUE(contains(what, "inelastic collapse: the TC model is off")) << what;
-      ASSERT_FALSE(f.particles().empty());
-      EXPECT_TRUE(contains(what, "particle " + std::to_string(f.particles()[0]) + " (")) << what;
-      EXPECT_EQ(f.time(), engine.time());
-      EXPECT_LT(f.time(), 0.5);
-    }
+    const std::optional<RunFailure> failure = run_expecting_failure(engine, 10000000);
+    ASSERT_TRUE(failure);
+    const RunFailure &f = *failure;
+    const std::string what = f.what();
+    EXPECT_TRUE(contains(what, "the clock has stalled at t = ")) << what;
+    EXPECT_TRUE(contains(what, "inelastic collapse: the TC model is off")) << what;
+    ASSERT_FALSE(f.particles().empty());
+    EXPECT_TRUE(contains(what, "particle " + std::to_string(f.particles()[0]) + " (")) << what;
+    EXPECT_EQ(f.time(), engine.time());
+    EXPECT_LT(f.time(), 0.5);
     expect_consistent(engine);
   }
 
@@ -112,16 +124,14 @@ namespace {
     c.e_grain = 0.1;
     c.tc = 0.0;
     Engine engine(c, bed(c, 2644));
-    try {
-      engine.run_until(kInf, 10000000);
-      FAIL() << "no collapse reported, t = " << engine.time();
-    } catch (const RunFailure &f) {
-      const std::string what = f.what();
-      EXPECT_TRUE(contains(what, "inelastic collapse")) << what;
-      EXPECT_FALSE(contains(what, " 0 grain-grain")) << what;
-      ASSERT_GE(f.particles().size(), 2u) << what;
-      EXPECT_TRUE(contains(what, "next with particle ")) << what;
-    }
+    const std::optional<RunFailure> failure = run_expecting_failure(engine, 10000000);
+    ASSERT_TRUE(failure);
+    const RunFailure &f = *failure;
+    const std::string what = f.what();
+    EXPECT_TRUE(contains(what, "inelastic collapse")) << what;
+    EXPECT_FALSE(contains(what, " 0 grain-grain")) << what;
+    ASSERT_GE(f.particles().size(), 2u) << what;
+    EXPECT_TRUE(contains(what, "next with particle ")) << what;
     expect_consistent(engine);
   }
 
@@ -133,13 +143,11 @@ namespace {
     c.stall_events = 100000;
     c.stall_time = 1e3;
     Engine engine(c, bed(c, 661));
-    try {
-      engine.run_until(kInf, 1000000);
-      FAIL() << "no stall reported";
-    } catch (const RunFailure &f) {
-      EXPECT_TRUE(contains(f.what(), "the collisions come faster than the TC model")) << f.what();
-      EXPECT_EQ(engine.tallies().events, 100000u);
-    }
+    const std::optional<RunFailure> failure = run_expecting_failure(engine, 1000000);
+    ASSERT_TRUE(failure);
+    const RunFailure &f = *failure;
+    EXPECT_TRUE(contains(f.what(), "the collisions come faster than the TC model")) << f.what();
+    EXPECT_EQ(engine.tallies().events, 100000u);
   }
 
   // ---------------------------------------- extreme boundary restitutions --
@@ -191,18 +199,16 @@ namespace {
   {
     const EngineConfig c = reference_annulus(1.5, 1.5);
     Engine engine(c, bed(c, 2644));
-    try {
-      engine.run_until(kInf, 5000000);
-      FAIL() << "no runaway reported, t = " << engine.time();
-    } catch (const RunFailure &f) {
-      const std::string what = f.what();
-      EXPECT_TRUE(contains(what, "faster than the speed limit 3020")) << what;
-      EXPECT_TRUE(
-          contains(what, "runaway heating by the restitutions above 1 (inner 1.5, outer 1.5)"))
-          << what;
-      ASSERT_FALSE(f.particles().empty());
-      EXPECT_TRUE(contains(what, "particle " + std::to_string(f.particles()[0]))) << what;
-    }
+    const std::optional<RunFailure> failure = run_expecting_failure(engine, 5000000);
+    ASSERT_TRUE(failure);
+    const RunFailure &f = *failure;
+    const std::string what = f.what();
+    EXPECT_TRUE(contains(what, "faster than the speed limit 3020")) << what;
+    EXPECT_TRUE(
+        contains(what, "runaway heating by the restitutions above 1 (inner 1.5, outer 1.5)"))
+        << what;
+    ASSERT_FALSE(f.particles().empty());
+    EXPECT_TRUE(contains(what, "particle " + std::to_string(f.particles()[0]))) << what;
     EXPECT_NO_THROW(engine.check());
     EXPECT_LT(std::fabs(engine.energy_residual()), kBalance);
     EXPECT_LT(engine.max_overlap_seen(), 1e-8);
