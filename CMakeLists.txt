@@ -67,6 +67,8 @@ set_target_properties(lammps_shared PROPERTIES
 
 # --- the package ------------------------------------------------------------------
 add_subdirectory(src/USER-ANNULUS)
+# tools/annulus-rolls: the roll analysis of written field files.
+add_subdirectory(tools/rolls)
 
 # A launcher of the LAMMPS executable that auto-loads the plugin.
 configure_file(tools/lmp-annulus.in "${CMAKE_BINARY_DIR}/lmp-annulus" @ONLY

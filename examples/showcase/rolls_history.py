@@ -2,14 +2,26 @@
 """Prints, as a Markdown table, the roll classification over the averaging
 window of a LAMMPS log of in.showcase (or in.inner-wall-material): the thermo
 rows of the averaging run carry f_fields[1] (class code), [2] and [3] (the
-strength and its error), [7] and [8] (the positive and the negative cell)
-and [6] (complete blocks).
+strength and its error), [7] and [8] (psi at the positive and the negative
+extreme) and [6] (complete blocks); when the log has f_fields[9] (the order
+parameter: the inner wall's share of the walls' down-flux, 0 clockwise, 1
+counterclockwise) a column with it, and its error f_fields[10] when given.
 
     rolls_history.py LOG [EVERY]      (every EVERY-th row, default 1)
 """
+import math
 import sys
 
 NAMES = {0: "unclear", 1: "clockwise", 2: "counterclockwise", 3: "double"}
+
+
+def plus_minus(value, error, signed=False):
+    """'0.975 ± 0.015' (signed: '+0.975 ± 0.015'); '-' without a value, the
+    value alone without an error (also used by rolls_table.py)."""
+    if not math.isfinite(value):
+        return "-"
+    text = f"{value:+.3f}" if signed else f"{value:.3f}"
+    return text + (f" ± {error:.3f}" if math.isfinite(error) else "")
 
 
 def main(argv):
@@ -33,16 +45,22 @@ def main(argv):
     if not rows:
         print(f"rolls_history.py: no thermo rows with f_fields[1] in {argv[0]}", file=sys.stderr)
         return 1
+    order = "f_fields[9]" in rows[-1]
     start = rows[0]["Time"]
-    print("| averaged (s) | blocks | class | strength ± error | positive cell | negative cell |")
-    print("|---|---|---|---|---|---|")
+    columns = ["averaged (s)", "blocks", "class", "strength ± error"] \
+        + (["order ± error"] if order else []) + ["psi max", "psi min"]
+    print("| " + " | ".join(columns) + " |")
+    print("|" + "---|" * len(columns))
     for k, r in enumerate(rows[1:], start=1):
         if k % every and k != len(rows) - 1:
             continue
         code = int(r["f_fields[1]"])
-        strength = "-" if code == 0 else f"{r['f_fields[2]']:+.3f} ± {r['f_fields[3]']:.3f}"
-        print(f"| {r['Time'] - start:.1f} | {r['f_fields[6]']:.0f} | {NAMES.get(code, code)} "
-              f"| {strength} | {r['f_fields[7]']:+.3f} | {r['f_fields[8]']:+.3f} |")
+        cells = [f"{r['Time'] - start:.1f}", f"{r['f_fields[6]']:.0f}", NAMES.get(code, str(code)),
+                 "-" if code == 0 else f"{r['f_fields[2]']:+.3f} ± {r['f_fields[3]']:.3f}"]
+        if order:
+            cells.append(plus_minus(r["f_fields[9]"], r.get("f_fields[10]", math.nan)))
+        cells += [f"{r['f_fields[7]']:+.3f}", f"{r['f_fields[8]']:+.3f}"]
+        print("| " + " | ".join(cells) + " |")
     return 0
 
 

@@ -3,13 +3,20 @@
 #include "annulus_geometry.h"
 #include "annulus_modes.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace annulus {
 
 namespace {
+
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
   // Factors from box to reduced units of each kind of column.
   struct Scales {
@@ -61,11 +68,26 @@ namespace {
     FILE *fp_ = nullptr;
   };
 
+  const char *sense_name(int sign)
+  {
+    return sign > 0 ? "clockwise" : "counterclockwise";
+  }
+
+  std::string touches(const RollCell &c)
+  {
+    std::string t;
+    for (const auto &[flag, name] : {std::pair<bool, const char *>{c.touches_inner, "inner"},
+                                     {c.touches_outer, "outer"},
+                                     {c.touches_base, "base"}})
+      if (flag) t += (t.empty() ? "" : ",") + std::string(name);
+    return t.empty() ? "none" : t;
+  }
+
   void write_header(FILE *fp, const FieldAccumulator &acc, const FieldAnalysis &a,
                     const FieldFileSettings &s, const char *what)
   {
     const GridSpec &g = acc.grid().spec();
-    std::fprintf(fp, "# USER-ANNULUS fields, format 1: %s\n", what);
+    std::fprintf(fp, "# USER-ANNULUS fields, format %d: %s\n", kFieldFileFormat, what);
     std::fprintf(fp, "# source: %s\n", s.source.c_str());
     std::fprintf(fp, "# time: %.10g\n", s.time);
     std::fprintf(
@@ -80,25 +102,62 @@ namespace {
                    s.diameter, s.mass, s.gravity);
     else
       std::fprintf(fp, "# units: box (the simulation's)\n");
+    std::fprintf(fp, "# grains (box units): diameter %.10g mass %.10g\n", s.diameter, s.mass);
     std::fprintf(fp,
                  "# samples: %ld blocks: %d samples_per_block: %d weighting: %s min_weight: %g\n",
                  acc.samples(), acc.complete_blocks(), s.samples_per_block,
                  s.overlap_weighting ? "overlap" : "centre", s.min_weight);
+    std::fprintf(fp, "# window (time units): start %.10g block_duration %.10g\n", s.window_start,
+                 s.block_duration);
     const Scales k = scales_of(s);
-    const RollClassification &r = a.rolls;
+    const RollAnalysis &r = a.rolls;
     std::fprintf(fp,
-                 "# rolls: %s code %d strength %.6g strength_error %.6g upflow_r %.6g significance "
-                 "%g\n",
+                 "# rolls: %s code %d strength %.6g strength_error %.6g order %.6g order_error "
+                 "%.6g upflow_r %.6g\n",
                  roll_class_name(r.roll_class), static_cast<int>(r.roll_class),
-                 r.strength * k.stream, r.strength_error * k.stream, r.upflow_radius * k.length,
-                 r.significance);
-    if (std::isfinite(s.roll_z_min))
-      std::fprintf(fp, "# roll rows: z from %.6g (above the base's stroke)\n",
-                   s.roll_z_min * k.length);
-    for (const RollCell *c : {&r.positive, &r.negative})
-      std::fprintf(fp, "# %s cell: psi %.6g error %.6g r %.6g z %.6g significant %d\n",
-                   c == &r.positive ? "positive" : "negative", c->psi * k.stream,
-                   c->error * k.stream, c->r * k.length, c->z * k.length, c->significant ? 1 : 0);
+                 r.strength * k.stream, r.strength_error * k.stream, r.order, r.order_error,
+                 r.upflow_radius * k.length);
+    if (!r.skipped.empty()) std::fprintf(fp, "# roll analysis skipped: %s\n", r.skipped.c_str());
+    const RollCriterion &c = r.criterion;
+    std::fprintf(fp,
+                 "# roll criterion: wall_band %g bulk_fraction %g height_fraction %g flux_fraction "
+                 "%g significance %g cell_significance %g\n",
+                 c.wall_band, c.bulk_fraction, c.height_fraction, c.flux_fraction, c.significance,
+                 c.cell_significance);
+    std::fprintf(fp,
+                 "# roll rows: z_min %.6g bulk_rows %d bulk_z %.6g %.6g bulk_top %.6g "
+                 "flux_threshold %.6g\n",
+                 s.roll_z_min * k.length, r.bulk_rows, r.bulk_z_lo * k.length,
+                 (r.bulk_rows > 0 ? r.bulk_z_lo + (r.bulk_rows - 1) * acc.grid().dz() : kNaN) *
+                     k.length,
+                 r.bulk_z_top * k.length, r.flux_threshold * k.stream);
+    for (const WallFlux *w : {&r.inner, &r.outer})
+      std::fprintf(fp,
+                   "# %s wall: %s band_edge_r %.6g rows %d down %d up %d confidence %.6g "
+                   "mean_down_flux %.6g error %.6g\n",
+                   w == &r.inner ? "inner" : "outer", wall_verdict_name(w->verdict),
+                   acc.grid().r_edge(w->band_edge) * k.length, w->rows, w->down, w->up,
+                   w->confidence, w->mean_flux * k.stream, w->mean_flux_error * k.stream);
+    int kinds[3] = {0, 0, 0};
+    for (const RollCell &cell : r.cells) ++kinds[static_cast<int>(cell.kind)];
+    std::fprintf(fp, "# cells: %zu roll %d eddy %d cell %d\n", r.cells.size(), kinds[0], kinds[1],
+                 kinds[2]);
+    int n = 0;
+    for (const RollCell &cell : r.cells)
+      std::fprintf(fp,
+                   "# cell %d: %s %s psi %.6g error %.6g r %.6g z %.6g extent_r %.6g %.6g "
+                   "extent_z %.6g %.6g centre %.6g %.6g edges %d height_share %.4g touches %s\n",
+                   ++n, sense_name(cell.sign), cell_kind_name(cell.kind), cell.psi * k.stream,
+                   cell.error * k.stream, cell.r * k.length, cell.z * k.length,
+                   cell.r_min * k.length, cell.r_max * k.length, cell.z_min * k.length,
+                   cell.z_max * k.length, cell.r_centre * k.length, cell.z_centre * k.length,
+                   cell.edges, cell.height_share, touches(cell).c_str());
+    std::fprintf(fp,
+                 "# extremes: positive psi %.6g error %.6g r %.6g z %.6g negative psi %.6g error "
+                 "%.6g r %.6g z %.6g\n",
+                 r.positive.psi * k.stream, r.positive.error * k.stream, r.positive.r * k.length,
+                 r.positive.z * k.length, r.negative.psi * k.stream, r.negative.error * k.stream,
+                 r.negative.r * k.length, r.negative.z * k.length);
     if (s.inner_restitution > 0.0 && s.outer_radius > 0.0)
       std::fprintf(
           fp, "# walls: e_iw %.6g e_ow %.6g equal-dissipation e_ow (Eq. 5) %.6g\n",
@@ -111,6 +170,68 @@ namespace {
     std::fprintf(fp, " %.8g %.4g", f.value * scale, f.error * scale);
   }
 
+  // --- reading ---------------------------------------------------------------
+
+  [[noreturn]] void fail(const std::string &path, int line, const std::string &what)
+  {
+    throw std::runtime_error(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+  }
+
+  double to_number(const std::string &text, const std::string &path, int line)
+  {
+    const char *begin = text.c_str();
+    char *end = nullptr;
+    errno = 0;
+    const double value = std::strtod(begin, &end);
+    if (end == begin || *end != '\0') fail(path, line, "'" + text + "' is not a number");
+    return value;
+  }
+
+  std::vector<std::string> words_of(const std::string &line)
+  {
+    std::istringstream in(line);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    return words;
+  }
+
+  // The number after `key` in a header line's words.
+  double value_after(const std::vector<std::string> &words, const std::string &key, int offset,
+                     const std::string &path, int line)
+  {
+    for (std::size_t i = 0; i + offset < words.size(); ++i)
+      if (words[i] == key) return to_number(words[i + offset], path, line);
+    fail(path, line, "no '" + key + "' in this header line");
+  }
+
+  bool starts_with(const std::string &s, const char *prefix)
+  {
+    return s.compare(0, std::strlen(prefix), prefix) == 0;
+  }
+
+  std::vector<std::string> read_lines(const std::string &path)
+  {
+    std::ifstream in(path);
+    if (!in) fail(path, 0, std::string("cannot read: ") + std::strerror(errno));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    if (lines.empty()) fail(path, 0, "empty file");
+    return lines;
+  }
+
+  void check_format(const std::string &path, const std::string &first)
+  {
+    int format = 0;
+    if (std::sscanf(first.c_str(), "# USER-ANNULUS fields, format %d:", &format) != 1)
+      fail(path, 1,
+           "not a USER-ANNULUS field file (expected '# USER-ANNULUS fields, format N: ...')");
+    if (format != kFieldFileFormat)
+      fail(path, 1,
+           "format " + std::to_string(format) + " is not supported (this build reads format " +
+               std::to_string(kFieldFileFormat) +
+               "; format 1 files have no block data: rerun the scene)");
+  }
+
 }    // namespace
 
 FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSettings &settings,
@@ -119,18 +240,28 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
   FieldAnalysis a;
   const CylindricalGrid &grid = acc.grid();
   a.bins = acc.statistics(settings.min_weight);
-  std::vector<double> jz(grid.nbins());
-  for (int b = 0; b < grid.nbins(); b++) jz[b] = a.bins[b].number_flux[COMP_Z].value;
+  RollInput in;
+  in.jz.resize(grid.nbins());
+  in.reliable.resize(grid.nbins());
+  in.count.resize(grid.nbins());
+  for (int b = 0; b < grid.nbins(); b++) {
+    in.jz[b] = a.bins[b].number_flux[COMP_Z].value;
+    in.reliable[b] = a.bins[b].reliable;
+    in.count[b] = a.bins[b].weight_per_sample;
+  }
   // psi of the whole window (consistent with its j_z columns), with the
   // errors of the complete blocks; before the first block there are no
-  // errors, which the classifier calls unclear.
-  a.psi = stream_function(grid, jz);
-  if (acc.complete_blocks() >= 1)
-    a.psi.error = stream_function(grid, acc.block_number_flux(COMP_Z)).error;
-  std::vector<bool> usable(grid.nbins());
-  for (int b = 0; b < grid.nbins(); b++)
-    usable[b] = a.bins[b].reliable && grid.z_centre(b / grid.nr()) >= settings.roll_z_min;
-  a.rolls = classify_rolls(grid, a.psi, jz, settings.significance, usable);
+  // errors, and the class is unclear.
+  in.block_jz = acc.block_number_flux(COMP_Z);
+  in.diameter = settings.diameter;
+  in.z_min = settings.roll_z_min;
+  if (acc.samples() > 0) {
+    a.rolls = analyse_rolls(grid, in, settings.criterion);
+  } else {
+    // No sample: nothing to analyse, but the criterion is still checked.
+    a.rolls.criterion = settings.criterion;
+    a.rolls.psi = stream_function(grid, std::vector<double>(grid.nbins(), 0.0));
+  }
   a.eta_profile = packing_fraction_profile(acc);
   const double lo = settings.band_lo, hi = settings.band_hi;
   a.temperature_profiles[0] = temperature_profile(acc, COMP_X, false, lo, hi);
@@ -160,13 +291,15 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
 {
   const CylindricalGrid &grid = acc.grid();
   const Scales k = scales_of(s);
+  const StreamFunction &psi = a.rolls.psi;
 
   {
     File file(path);
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "(r, z) bins");
     std::fprintf(fp,
-                 "# psi is at the bin's outer radial edge and the bin's height (psi = 0 at r_lo)\n"
+                 "# psi is at the bin's outer radial edge and the bin's height (psi = 0 at both "
+                 "walls: each row's net flux removed)\n"
                  "# columns: ir iz r z count eta eta_err v_r v_r_err v_theta v_theta_err v_z "
                  "v_z_err T2_r T2_r_err T2_theta T2_theta_err T2_z T2_z_err T2_x T2_x_err T2_iso "
                  "T2_iso_err Tf_r Tf_r_err Tf_theta Tf_theta_err Tf_z Tf_z_err Tf_x Tf_x_err "
@@ -186,20 +319,36 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
         write_field(fp, st.fluctuation_iso, k.temperature);
         write_field(fp, st.number_flux[COMP_R], k.flux);
         write_field(fp, st.number_flux[COMP_Z], k.flux);
-        std::fprintf(fp, " %.8g %.4g %d\n", a.psi.at(ir + 1, iz) * k.stream,
-                     a.psi.error_at(ir + 1, iz) * k.stream, st.reliable ? 1 : 0);
+        std::fprintf(fp, " %.8g %.4g %d\n", psi.at(ir + 1, iz) * k.stream,
+                     psi.error_at(ir + 1, iz) * k.stream, st.reliable ? 1 : 0);
       }
     file.commit();
   }
   {
     File file(path + ".z");
     FILE *fp = file.get();
-    write_header(fp, acc, a, s, "packing fraction over the cross-section against height");
-    std::fprintf(fp, "# columns: iz z eta eta_err\n");
+    write_header(fp, acc, a, s, "profiles against height");
+    std::fprintf(fp, "# net_flux: the row's net upward flux (psi units, 0 in a steady state); "
+                     "inner, outer: the wall's down-flux on the bulk rows (psi units), with its "
+                     "side of the flux threshold (1 above: down, -1 below, 0 not examined); "
+                     "bulk: 1 on the bulk rows\n");
+    std::fprintf(fp, "# columns: iz z eta eta_err net_flux net_flux_err inner inner_err "
+                     "inner_state outer outer_err outer_state bulk\n");
+    const RollAnalysis &r = a.rolls;
     for (int iz = 0; iz < grid.nz(); iz++) {
       std::fprintf(fp, "%d %.8g", iz, grid.z_centre(iz) * k.length);
       write_field(fp, a.eta_profile[iz], 1.0);
-      std::fprintf(fp, "\n");
+      const bool have_net = static_cast<std::size_t>(iz) < psi.net.size();
+      write_field(fp, {have_net ? psi.net[iz] : kNaN, have_net ? psi.net_error[iz] : kNaN},
+                  k.stream);
+      for (const WallFlux *w : {&r.inner, &r.outer}) {
+        const bool row = static_cast<std::size_t>(iz) < w->flux.size();
+        write_field(fp, {row ? w->flux[iz] : kNaN, row ? w->flux_error[iz] : kNaN}, k.stream);
+        std::fprintf(fp, " %d", row ? w->state[iz] : 0);
+      }
+      const bool bulk = r.bulk_rows > 0 && grid.z_centre(iz) >= r.bulk_z_lo - 1e-9 * grid.dz() &&
+                        grid.z_centre(iz) <= r.bulk_z_top;
+      std::fprintf(fp, " %d\n", bulk ? 1 : 0);
     }
     file.commit();
   }
@@ -229,6 +378,219 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
                    a.mode_floor_one_sample[m]);
     file.commit();
   }
+  {
+    File file(path + ".rolls");
+    FILE *fp = file.get();
+    write_header(fp, acc, a, s, "roll series, one row per complete block");
+    const RollAnalysis &r = a.rolls;
+    std::fprintf(fp,
+                 "# autocorrelation (lag 1, over blocks): psi_positive %.4g psi_negative %.4g "
+                 "order %.4g\n",
+                 r.autocorrelation[0], r.autocorrelation[1], r.autocorrelation[2]);
+    std::fprintf(fp, "# psi_positive, psi_negative: the block's psi at the window's extremes; "
+                     "inner_flux, outer_flux: the walls' mean down-flux over the bulk rows; "
+                     "order: the block's own order parameter; t_start, t_end in time units\n");
+    std::fprintf(fp, "# columns: block t_start t_end psi_positive psi_negative inner_flux "
+                     "outer_flux order\n");
+    for (std::size_t b = 0; b < r.blocks.size(); ++b) {
+      const BlockRolls &row = r.blocks[b];
+      const double t0 = s.window_start + static_cast<double>(b) * s.block_duration;
+      const bool timed = s.block_duration > 0.0;
+      std::fprintf(fp, "%zu %.10g %.10g %.6g %.6g %.6g %.6g %.6g\n", b + 1, timed ? t0 : kNaN,
+                   timed ? t0 + s.block_duration : kNaN, row.psi_positive * k.stream,
+                   row.psi_negative * k.stream, row.inner_flux * k.stream,
+                   row.outer_flux * k.stream, row.order);
+    }
+    file.commit();
+  }
+  {
+    File file(path + ".blocks");
+    FILE *fp = file.get();
+    write_header(fp, acc, a, s, "block counts and number fluxes");
+    std::fprintf(fp, "# layout: for each complete block B, a line 'count B' with the mean grains "
+                     "per sample of every bin, then a line 'j_z B' with its number flux (file "
+                     "units); bins in the order of FILE's rows (r fastest)\n");
+    const auto counts = acc.block_counts();
+    const auto fluxes = acc.block_number_flux(COMP_Z);
+    for (std::size_t b = 0; b < counts.size(); ++b) {
+      std::fprintf(fp, "count %zu", b + 1);
+      for (double c : counts[b]) std::fprintf(fp, " %.5g", c);
+      std::fprintf(fp, "\nj_z %zu", b + 1);
+      for (double j : fluxes[b]) std::fprintf(fp, " %.4g", j * k.flux);
+      std::fprintf(fp, "\n");
+    }
+    file.commit();
+  }
+}
+
+FieldWindow read_field_window(const std::string &path, int first_block, int last_block)
+{
+  FieldWindow w;
+  const std::vector<std::string> lines = read_lines(path);
+  check_format(path, lines[0]);
+  GridSpec spec;
+  bool have_grid = false, have_samples = false;
+  double sigma_box = 0.0;
+  std::vector<std::string> columns;
+  std::size_t data_start = lines.size();
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string &l = lines[i];
+    const int n = static_cast<int>(i) + 1;
+    if (!starts_with(l, "#")) {
+      data_start = i;
+      break;
+    }
+    const std::vector<std::string> words = words_of(l);
+    if (starts_with(l, "# source: ")) {
+      w.source = l.substr(10);
+    } else if (starts_with(l, "# grid (box units):")) {
+      spec.nr = static_cast<int>(value_after(words, "nr", 1, path, n));
+      spec.nz = static_cast<int>(value_after(words, "nz", 1, path, n));
+      spec.ntheta = static_cast<int>(value_after(words, "ntheta", 1, path, n));
+      spec.r_lo = value_after(words, "r", 1, path, n);
+      spec.r_hi = value_after(words, "r", 2, path, n);
+      spec.z_lo = value_after(words, "z", 1, path, n);
+      spec.z_hi = value_after(words, "z", 2, path, n);
+      spec.x0 = value_after(words, "axis", 1, path, n);
+      spec.y0 = value_after(words, "axis", 2, path, n);
+      have_grid = true;
+    } else if (starts_with(l, "# units: reduced")) {
+      w.reduced = true;
+      w.length_unit = value_after(words, "sigma", 1, path, n);
+    } else if (starts_with(l, "# grains (box units):")) {
+      sigma_box = value_after(words, "diameter", 1, path, n);
+    } else if (starts_with(l, "# samples:")) {
+      w.samples_per_block = static_cast<int>(value_after(words, "samples_per_block:", 1, path, n));
+      w.min_weight = value_after(words, "min_weight:", 1, path, n);
+      have_samples = true;
+    } else if (starts_with(l, "# window (time units):")) {
+      w.window_start = value_after(words, "start", 1, path, n);
+      w.block_duration = value_after(words, "block_duration", 1, path, n);
+    } else if (starts_with(l, "# roll criterion:")) {
+      RollCriterion &c = w.criterion;
+      c.wall_band = value_after(words, "wall_band", 1, path, n);
+      c.bulk_fraction = value_after(words, "bulk_fraction", 1, path, n);
+      c.height_fraction = value_after(words, "height_fraction", 1, path, n);
+      c.flux_fraction = value_after(words, "flux_fraction", 1, path, n);
+      c.significance = value_after(words, "significance", 1, path, n);
+      c.cell_significance = value_after(words, "cell_significance", 1, path, n);
+    } else if (starts_with(l, "# roll rows:")) {
+      w.input.z_min = value_after(words, "z_min", 1, path, n);
+    } else if (starts_with(l, "# walls:")) {
+      w.walls = true;
+      w.inner_restitution = value_after(words, "e_iw", 1, path, n);
+      w.outer_restitution = value_after(words, "e_ow", 1, path, n);
+      w.equal_dissipation = to_number(words.back(), path, n);
+    } else if (starts_with(l, "# columns:")) {
+      columns.assign(words.begin() + 2, words.end());
+    }
+  }
+  if (!have_grid || !have_samples || sigma_box <= 0.0 || columns.empty())
+    fail(path, 0, "incomplete header (no '# grid', '# samples:', '# grains' or '# columns:' line)");
+  if (!(w.length_unit > 0.0)) fail(path, 0, "the reduced units give sigma <= 0");
+  if (!w.reduced) w.length_unit = 1.0;
+  const double to_file = 1.0 / w.length_unit;
+  spec.r_lo *= to_file;
+  spec.r_hi *= to_file;
+  spec.z_lo *= to_file;
+  spec.z_hi *= to_file;
+  spec.x0 *= to_file;
+  spec.y0 *= to_file;
+  try {
+    w.grid = CylindricalGrid(spec);
+  } catch (const std::invalid_argument &e) {
+    fail(path, 0, std::string("bad grid: ") + e.what());
+  }
+  w.input.diameter = sigma_box * to_file;
+  auto column = [&](const char *name) {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    fail(path, 0, std::string("no column '") + name + "'");
+  };
+  const int c_ir = column("ir"), c_iz = column("iz"), c_count = column("count"),
+            c_jz = column("j_z"), c_reliable = column("reliable");
+  const std::size_t nbins = static_cast<std::size_t>(w.grid.nbins());
+  std::vector<double> jz(nbins, kNaN), count(nbins, kNaN);
+  std::vector<bool> reliable(nbins, false), seen(nbins, false);
+  for (std::size_t i = data_start; i < lines.size(); ++i) {
+    const int n = static_cast<int>(i) + 1;
+    const std::vector<std::string> v = words_of(lines[i]);
+    if (v.empty()) continue;
+    if (v.size() != columns.size())
+      fail(path, n,
+           std::to_string(v.size()) + " values, the '# columns:' line names " +
+               std::to_string(columns.size()));
+    const int ir = static_cast<int>(to_number(v[c_ir], path, n));
+    const int iz = static_cast<int>(to_number(v[c_iz], path, n));
+    if (ir < 0 || ir >= w.grid.nr() || iz < 0 || iz >= w.grid.nz())
+      fail(path, n, "bin (" + v[c_ir] + ", " + v[c_iz] + ") is outside the grid");
+    const std::size_t b = static_cast<std::size_t>(w.grid.bin(ir, iz));
+    jz[b] = to_number(v[c_jz], path, n);
+    count[b] = to_number(v[c_count], path, n);
+    reliable[b] = to_number(v[c_reliable], path, n) != 0.0;
+    seen[b] = true;
+  }
+  for (std::size_t b = 0; b < nbins; ++b)
+    if (!seen[b]) fail(path, 0, "bin " + std::to_string(b) + " has no row");
+
+  // The blocks.
+  const std::string blocks_path = path + ".blocks";
+  const std::vector<std::string> block_lines = read_lines(blocks_path);
+  check_format(blocks_path, block_lines[0]);
+  std::vector<std::vector<double>> block_count, block_jz;
+  for (std::size_t i = 1; i < block_lines.size(); ++i) {
+    const int n = static_cast<int>(i) + 1;
+    const std::string &l = block_lines[i];
+    if (l.empty() || starts_with(l, "#")) continue;
+    const std::vector<std::string> v = words_of(l);
+    const bool is_count = v[0] == "count";
+    if (!is_count && v[0] != "j_z") fail(blocks_path, n, "expected 'count B ...' or 'j_z B ...'");
+    if (v.size() != nbins + 2)
+      fail(blocks_path, n,
+           std::to_string(v.size() - 2) + " values, the grid has " + std::to_string(nbins) +
+               " bins");
+    auto &target = is_count ? block_count : block_jz;
+    if (to_number(v[1], blocks_path, n) != static_cast<double>(target.size() + 1))
+      fail(blocks_path, n, "block " + v[1] + " out of order");
+    std::vector<double> values(nbins);
+    for (std::size_t b = 0; b < nbins; ++b) values[b] = to_number(v[b + 2], blocks_path, n);
+    target.push_back(std::move(values));
+  }
+  if (block_count.size() != block_jz.size())
+    fail(blocks_path, 0, "the count and j_z lines of the blocks do not pair up");
+  w.blocks_in_file = static_cast<int>(block_jz.size());
+
+  const bool whole = first_block == 1 && last_block == 0;
+  if (whole) last_block = w.blocks_in_file;
+  if (first_block < 1 || last_block < first_block || last_block > w.blocks_in_file)
+    fail(blocks_path, 0,
+         "blocks " + std::to_string(first_block) + " to " + std::to_string(last_block) +
+             " are not within the file's " + std::to_string(w.blocks_in_file) + " complete blocks");
+  w.first_block = first_block;
+  w.last_block = last_block;
+  w.input.block_jz.assign(block_jz.begin() + (first_block - 1), block_jz.begin() + last_block);
+  if (whole) {
+    w.input.jz = std::move(jz);
+    w.input.count = std::move(count);
+    w.input.reliable = std::move(reliable);
+  } else {
+    const int nb = last_block - first_block + 1;
+    w.input.jz.assign(nbins, 0.0);
+    w.input.count.assign(nbins, 0.0);
+    w.input.reliable.assign(nbins, false);
+    for (std::size_t b = 0; b < nbins; ++b) {
+      int with_grains = 0;
+      for (int k = first_block - 1; k < last_block; ++k) {
+        w.input.jz[b] += block_jz[k][b] / nb;
+        w.input.count[b] += block_count[k][b] / nb;
+        if (block_count[k][b] > 0.0) ++with_grains;
+      }
+      w.input.reliable[b] =
+          bin_reliable(w.input.count[b] * nb * w.samples_per_block, with_grains, w.min_weight);
+    }
+    w.window_start += (first_block - 1) * w.block_duration;
+  }
+  return w;
 }
 
 }    // namespace annulus

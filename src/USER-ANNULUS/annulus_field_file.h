@@ -1,12 +1,18 @@
 // The text files of time-averaged annulus fields, written alike by fix
-// annulus/ave and the reference engine (docs/fix_annulus_ave.rst).
-//   <file>        one row per (r, z) bin
-//   <file>.z      eta(z) over the cross-section
-//   <file>.r      radial temperature profiles over a height band
-//   <file>.modes  azimuthal modes of the density (when sectors were binned)
-// Every file starts with '#' lines: the source, the grid, the units, the
-// number of samples and blocks, the roll classification, and the names of
-// the columns.
+// annulus/ave and the reference engine, and read back for a new roll
+// analysis by tools/annulus-rolls (docs/fix_annulus_ave.rst).
+//   <file>         one row per (r, z) bin
+//   <file>.z       profiles against height: eta(z), the rows' net flux and
+//                  the walls' down-flux
+//   <file>.r       radial temperature profiles over a height band
+//   <file>.modes   azimuthal modes of the density (when sectors were binned)
+//   <file>.rolls   the roll series: one row per complete block
+//   <file>.blocks  each complete block's count and j_z of every bin: what a
+//                  new roll analysis needs
+// Every file starts with the same '#' lines: the source, the grid, the units,
+// the number of samples and blocks, the roll analysis (class, order
+// parameter, criterion, walls, every cell), then its own lines and the names
+// of its columns.
 #ifndef ANNULUS_FIELD_FILE_H
 #define ANNULUS_FIELD_FILE_H
 
@@ -19,23 +25,28 @@
 
 namespace annulus {
 
+constexpr int kFieldFileFormat = 2;
+
 struct FieldFileSettings {
   std::string source;                     // e.g. "LAMMPS fix annulus/ave" or "annulus-edmd"
   double time = 0.0;                      // simulation time of the writing
   bool reduced = false;                   // lengths / sigma, velocities / sqrt(g sigma), ...
-  double diameter = 1.0;                  // sigma, for the reduced units
+  double diameter = 1.0;                  // sigma, for the reduced units and the wall band
   double mass = 1.0;                      // m, for the reduced units
   double gravity = 1.0;                   // g, for the reduced units
   double band_lo = 0.0, band_hi = 0.0;    // height band of the radial profiles (box units)
   bool overlap_weighting = false;
   int samples_per_block = 1;
-  double min_weight = 10.0;     // reliability threshold (grains over the window)
-  double significance = 5.0;    // of the roll classifier
+  double min_weight = 10.0;    // reliability threshold (grains over the window)
+  RollCriterion criterion;
   // Rows whose centre lies below this height (box units) do not enter the
-  // roll classification: the layer the moving base sweeps and the grains
-  // touching it, whose flux the base drives directly (its highest position
-  // plus one grain diameter). -inf: every row.
+  // roll analysis: the layer the moving base sweeps and the grains touching
+  // it, whose flux the base drives directly (its highest position plus one
+  // grain diameter). -inf: every row.
   double roll_z_min = -std::numeric_limits<double>::infinity();
+  // Time of the start of the averaging window and the duration of a block
+  // (time units), for the roll series; block_duration 0 when unknown.
+  double window_start = 0.0, block_duration = 0.0;
   // Eq. (5): with inner-wall restitution e_iw the outer one of equal
   // dissipation; reported when inner_restitution > 0.
   double inner_restitution = 0.0, outer_restitution = 0.0;
@@ -45,8 +56,7 @@ struct FieldFileSettings {
 // The analysis written to the files, computed once from the accumulator.
 struct FieldAnalysis {
   std::vector<BinStatistics> bins;
-  StreamFunction psi;
-  RollClassification rolls;
+  RollAnalysis rolls;    // with the stream function
   std::vector<BinField> eta_profile;
   std::vector<BinField> temperature_profiles[4];    // T2_x, T2_z, Tf_x, Tf_z over the band
   std::vector<double> mode_amplitudes;              // m = 0..ntheta/2, empty without sectors
@@ -56,6 +66,8 @@ struct FieldAnalysis {
   std::vector<double> mode_floor_independent, mode_floor_one_sample;
 };
 
+// Throws std::invalid_argument when the roll criterion does not suit the
+// grid (see analyse_rolls).
 FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSettings &settings,
                              const std::vector<double> &sector_counts);
 
@@ -64,6 +76,32 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
 // never sees half a file and a failed write leaves the previous one intact.
 void write_field_files(const std::string &path, const FieldAccumulator &acc,
                        const FieldAnalysis &analysis, const FieldFileSettings &settings);
+
+// A window of a written field file set (FILE and FILE.blocks), in the files'
+// units (reduced or box), ready for analyse_rolls().
+struct FieldWindow {
+  CylindricalGrid grid;       // in the file's length unit
+  RollInput input;            // likewise (diameter 1 in reduced units)
+  RollCriterion criterion;    // the one the file was written with
+  std::string source;
+  int blocks_in_file = 0;                 // complete blocks in FILE.blocks
+  int first_block = 1, last_block = 0;    // the blocks used, 1-based, inclusive
+  int samples_per_block = 1;
+  double min_weight = 0.0;
+  double block_duration = 0.0, window_start = 0.0;    // time units
+  double length_unit = 1.0;                           // file length unit in box units (sigma, or 1)
+  bool reduced = false;
+  bool walls = false;    // e_iw, e_ow known
+  double inner_restitution = 0.0, outer_restitution = 0.0, equal_dissipation = 0.0;
+};
+
+// Reads FILE and FILE.blocks. With first_block = 1 and last_block = 0 the
+// window is the file's own (its j_z, counts and reliability, the partial last
+// block included); otherwise the mean of blocks first..last of FILE.blocks,
+// with the reliability of those blocks alone. Throws std::runtime_error
+// ("PATH:LINE: what is wrong") on a missing or malformed file, a file of
+// another format, or blocks out of range.
+FieldWindow read_field_window(const std::string &path, int first_block = 1, int last_block = 0);
 
 }    // namespace annulus
 

@@ -224,7 +224,22 @@ std::vector<BinStatistics> FieldAccumulator::statistics(double min_weight) const
     }
     set(st.second_moment_iso, F_SECOND_ISO);
     set(st.fluctuation_iso, F_FLUCT_ISO);
-    st.reliable = s[SampleSums::kWeight] >= min_weight && blocks_with_grains >= 2;
+    st.reliable = bin_reliable(s[SampleSums::kWeight], blocks_with_grains, min_weight);
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> FieldAccumulator::block_counts() const
+{
+  const int nbins = grid_.nbins();
+  std::vector<std::vector<double>> out;
+  out.reserve(blocks_.size());
+  for (const auto &block : blocks_) {
+    std::vector<double> c(nbins);
+    for (int b = 0; b < nbins; ++b)
+      c[b] = block[static_cast<std::size_t>(b) * SampleSums::kPerBin + SampleSums::kWeight] /
+             samples_per_block_;
+    out.push_back(std::move(c));
   }
   return out;
 }

@@ -108,6 +108,10 @@ class FieldAccumulator {
   // complete blocks have grains in it.
   std::vector<BinStatistics> statistics(double min_weight = 10.0) const;
 
+  // Per-block mean count (grains, or weights, per sample) of every bin:
+  // complete blocks x bins.
+  std::vector<std::vector<double>> block_counts() const;
+
   // Per-block time averages of the number flux density j_k = n v_k of every
   // bin (k = COMP_R, COMP_THETA or COMP_Z): complete blocks x bins. The
   // stream function's errors come from these.
@@ -125,6 +129,14 @@ class FieldAccumulator {
   int samples_in_block_ = 0;
   std::vector<std::vector<double>> blocks_;    // sums of each complete block
 };
+
+// The reliability rule of a bin: at least min_weight grains (weights) in
+// total over the window, and grains in at least two complete blocks (so that
+// its block errors mean something).
+inline bool bin_reliable(double total_weight, int blocks_with_grains, double min_weight)
+{
+  return total_weight >= min_weight && blocks_with_grains >= 2;
+}
 
 // Adds to counts[k] the grains whose centre lies inside the grid in azimuthal
 // sector k (counts has grid.ntheta() entries): the density whose azimuthal

@@ -15,9 +15,12 @@
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -33,6 +36,12 @@ enum AveOutput {
   BLOCKS,
   PSI_MAX,
   PSI_MIN,
+  ORDER,
+  ORDER_ERROR,
+  INNER_FLUX,
+  OUTER_FLUX,
+  CELLS,
+  EDDIES,
   NUM_OUTPUTS
 };
 
@@ -51,8 +60,9 @@ double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
 
 /* ----------------------------------------------------------------------
    fix ID group annulus/ave Nevery compute-ID file FILE [block N] [write N]
-       [min_weight W] [band z1 z2] [significance s] [reduced yes|no]
-       [gravity g]
+       [min_weight W] [band z1 z2] [reduced yes|no] [gravity g]
+       [wall_band b] [bulk_fraction q] [height_fraction f] [flux_fraction p]
+       [significance k] [cell_significance s]
 ------------------------------------------------------------------------- */
 
 FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
@@ -73,7 +83,17 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
 
   int samples_per_block = 10;
   settings.min_weight = 10.0;
-  settings.significance = 5.0;
+  bool wall_band_given = false;
+  // The roll criterion's keywords, each a field of annulus::RollCriterion,
+  // checked by the core's criterion_error() (which names the keyword).
+  annulus::RollCriterion &criterion = settings.criterion;
+  const std::pair<const char *, double *> criterion_keywords[] = {
+      {"wall_band", &criterion.wall_band},
+      {"bulk_fraction", &criterion.bulk_fraction},
+      {"height_fraction", &criterion.height_fraction},
+      {"flux_fraction", &criterion.flux_fraction},
+      {"significance", &criterion.significance},
+      {"cell_significance", &criterion.cell_significance}};
   int iarg = 7;
   while (iarg < narg) {
     const std::string word = arg[iarg];
@@ -101,11 +121,15 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
                    arg[iarg + 1], arg[iarg + 2]);
       band_given = true;
       iarg += 3;
-    } else if (word == "significance") {
-      settings.significance = number(lmp, narg, arg, iarg + 1, "significance");
-      if (settings.significance <= 0.0)
-        error->all(FLERR, iarg + 1, "Fix annulus/ave: significance must be > 0, got '{}'",
-                   arg[iarg + 1]);
+    } else if (auto *field =
+                   std::find_if(std::begin(criterion_keywords), std::end(criterion_keywords),
+                                [&](const auto &k) { return word == k.first; });
+               field != std::end(criterion_keywords)) {
+      *field->second = number(lmp, narg, arg, iarg + 1, word.c_str());
+      if (field->second == &criterion.wall_band) wall_band_given = true;
+      // The keywords before were valid, so an error is this one's.
+      const std::string invalid = annulus::criterion_error(criterion);
+      if (!invalid.empty()) error->all(FLERR, iarg + 1, "Fix annulus/ave: {}", invalid);
       iarg += 2;
     } else if (word == "reduced") {
       if (iarg + 1 >= narg) error->all(FLERR, "Fix annulus/ave: missing value for reduced");
@@ -141,6 +165,17 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
     // The study's band: 2.5 to 5 grain diameters above the bottom of the grid.
     settings.band_lo = grid.spec().z_lo + 2.5 * settings.diameter;
     settings.band_hi = grid.spec().z_lo + 5.0 * settings.diameter;
+  }
+  // Wall bands that do not fit the grid: an error when asked for, else no
+  // roll analysis (a grid for other fields), said once.
+  const std::string unsuitable =
+      annulus::criterion_error(settings.criterion, grid, settings.diameter);
+  if (!unsuitable.empty()) {
+    if (wall_band_given)
+      error->all(FLERR, "Fix annulus/ave: {} of compute {}", unsuitable, compute_id);
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix annulus/ave: no roll analysis: the default {} of compute {}",
+                     unsuitable, compute_id);
   }
   accumulator = std::make_unique<annulus::FieldAccumulator>(grid, settings.overlap_weighting,
                                                             samples_per_block);
@@ -201,6 +236,11 @@ void FixAnnulusAve::init()
 
 void FixAnnulusAve::sample()
 {
+  // The window starts one sampling interval before its first sample, so
+  // that its blocks tile it.
+  const double interval = nevery * update->dt;
+  if (accumulator->samples() == 0) settings.window_start = current_time() - interval;
+  settings.block_duration = settings.samples_per_block * interval;
   std::vector<annulus::Grain> grains;
   bins->local_grains(grains);
   annulus::SampleSums sums = accumulator->empty_sums();
@@ -238,7 +278,11 @@ void FixAnnulusAve::post_run()
 const annulus::FieldAnalysis &FixAnnulusAve::current_analysis()
 {
   if (analysed_samples != accumulator->samples()) {
-    analysis = annulus::analyse_fields(*accumulator, settings, sector_counts);
+    try {
+      analysis = annulus::analyse_fields(*accumulator, settings, sector_counts);
+    } catch (std::exception &e) {
+      error->all(FLERR, "Fix annulus/ave: {}", e.what());
+    }
     analysed_samples = accumulator->samples();
   }
   return analysis;
@@ -246,10 +290,16 @@ const annulus::FieldAnalysis &FixAnnulusAve::current_analysis()
 
 /* ---------------------------------------------------------------------- */
 
+double FixAnnulusAve::current_time() const
+{
+  return update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixAnnulusAve::write_files()
 {
-  settings.time =
-      update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+  settings.time = current_time();
   const annulus::FieldAnalysis &a = current_analysis();
   if (comm->me != 0) return;
   try {
@@ -284,6 +334,21 @@ double FixAnnulusAve::compute_vector(int n)
     return a.rolls.positive.psi * stream_scale;
   case PSI_MIN:
     return a.rolls.negative.psi * stream_scale;
+  case ORDER:
+    return a.rolls.order;
+  case ORDER_ERROR:
+    return a.rolls.order_error;
+  case INNER_FLUX:
+    return a.rolls.inner.mean_flux * stream_scale;
+  case OUTER_FLUX:
+    return a.rolls.outer.mean_flux * stream_scale;
+  case CELLS:
+    return static_cast<double>(a.rolls.cells.size());
+  case EDDIES:
+    return static_cast<double>(
+        std::count_if(a.rolls.cells.begin(), a.rolls.cells.end(), [](const annulus::RollCell &c) {
+          return c.kind == annulus::CellKind::Eddy;
+        }));
   default:
     return 0.0;
   }

@@ -44,6 +44,7 @@ class FixAnnulusAve : public Fix {
   long analysed_samples;    // samples the cached analysis covers, -1 for none
 
   void sample();
+  double current_time() const;
   const annulus::FieldAnalysis &current_analysis();
   void write_files();
 };

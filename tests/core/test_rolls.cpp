@@ -1,20 +1,19 @@
-// Stream function and roll classification (PHYSICS.md section 6; r to the
-// right, z up; clockwise = up at the inner wall, down at the outer one).
+// Stream function and roll analysis (docs/fix_annulus_ave.rst, "Convection
+// rolls"; r to the right, z up; clockwise = up at the inner wall, down at
+// the outer one).
 //
 // Exactness: with j_z the volume (r dr dz) average over a bin, the edge
-// formula psi(r_{i+1}) = psi(r_i) + j_z (r_{i+1}^2 - r_i^2) / 2 is the
+// formula P(r_{i+1}) = P(r_i) + j_z (r_{i+1}^2 - r_i^2) / 2 is the
 // fundamental theorem of calculus for r j_z = dpsi/dr, so the computed psi on
 // the edges equals the exact psi averaged over the row height, to round-off.
-// The test integrates j_z with 12-point Gauss-Legendre quadrature per bin
-// (the integrand is analytic on scales >> dr, so the quadrature error is far
-// below round-off) and compares to kRoundOff = 1e-13 of the amplitude (a sum
-// of 22 terms of size ~A, each with a few ulp of error, is good to ~1e-14 A).
+// The synthetic flows below are given by psi(r, z), zero on both walls; their
+// bin averages of j_z follow exactly from the row averages of psi on the
+// radial edges (12-point Gauss-Legendre in z).
 //
 // Statistics: fields of B blocks with independent Gaussian noise of sigma per
-// bin per block; psi on edge k then has standard error
-// sigma sqrt(sum_{i<k} w_i^2) / sqrt(B), w_i = (r_{i+1}^2 - r_i^2) / 2.
-// The tolerances are stated where they are used, as multiples of the
-// standard deviation of the statistic checked.
+// bin per block. The tolerances are stated where they are used, as
+// multiples of the standard deviation of the statistic checked, or as rates
+// measured over many seeds.
 #include "annulus_field_file.h"
 #include "annulus_fields.h"
 #include "annulus_quadrature.h"
@@ -23,31 +22,40 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
-using annulus::classify_rolls;
+using annulus::analyse_rolls;
+using annulus::CellKind;
 using annulus::CylindricalGrid;
 using annulus::GridSpec;
 using annulus::roll_class_name;
+using annulus::RollAnalysis;
+using annulus::RollCell;
 using annulus::RollClass;
-using annulus::RollClassification;
+using annulus::RollCriterion;
+using annulus::RollInput;
 using annulus::stream_function;
 using annulus::StreamFunction;
+using annulus::WallVerdict;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846264338327950288;
-// The reference cell in reduced units (R_i = 3.5 sigma, R_o = 14.5 sigma).
+// The reference cell in reduced units (R_i = 3.5 sigma, R_o = 14.5 sigma),
+// grains of diameter 1.
 constexpr double kRi = 3.5;
 constexpr double kRo = 14.5;
 constexpr double kL = kRo - kRi;
 constexpr double kH = 10.0;
-constexpr double kRoundOff = 1e-13;
+constexpr double kRoundOff = 1e-12;
 
 CylindricalGrid make_grid(int nr = 22, int nz = 20)
 {
@@ -61,89 +69,109 @@ CylindricalGrid make_grid(int nr = 22, int nz = 20)
   return CylindricalGrid(spec);
 }
 
-// Gauss-Legendre nodes and weights on [-1, 1].
-void gauss_legendre(int n, std::vector<double> &x, std::vector<double> &w)
-{
-  const annulus::GaussLegendre rule = annulus::gauss_legendre(n);
-  x.resize(n);
-  w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    x[i] = 2.0 * rule.node[i] - 1.0;
-    w[i] = 2.0 * rule.weight[i];
-  }
-}
-
 // Integral of f over [a, b] with n-point Gauss-Legendre.
-double quad(const std::function<double(double)> &f, double a, double b, int n = 12)
+double quad(const std::function<double(double)> &f, double a, double b)
 {
-  std::vector<double> x, w;
-  gauss_legendre(n, x, w);
+  constexpr int n = 12;
+  static const annulus::GaussLegendre rule = annulus::gauss_legendre(n);
   double s = 0.0;
-  for (int i = 0; i < n; ++i) s += w[i] * f(0.5 * (a + b) + 0.5 * (b - a) * x[i]);
-  return 0.5 * (b - a) * s;
+  for (int i = 0; i < n; ++i) s += rule.weight[i] * f(a + (b - a) * rule.node[i]);
+  return (b - a) * s;
 }
 
-// A separable flow psi = f(r) g(z), g = sin(pi z / H); j_z = f'(r) g(z) / r.
-// Exact bin averages (with weight r dr dz) and the exact edge values of psi
-// averaged over each row.
-struct SeparableFlow {
-  std::function<double(double)> f;
-  double g_row(const CylindricalGrid &grid, int iz) const
-  {
-    const double z1 = grid.z_edge(iz), z2 = grid.z_edge(iz + 1);
-    return (std::cos(kPi * z1 / kH) - std::cos(kPi * z2 / kH)) * kH / kPi / (z2 - z1);
-  }
-  std::vector<double> jz(const CylindricalGrid &grid) const
-  {
-    std::vector<double> out(grid.nbins());
-    for (int iz = 0; iz < grid.nz(); ++iz)
-      for (int ir = 0; ir < grid.nr(); ++ir) {
-        const double r1 = grid.r_edge(ir), r2 = grid.r_edge(ir + 1);
-        out[grid.bin(ir, iz)] = (f(r2) - f(r1)) / (0.5 * (r2 * r2 - r1 * r1)) * g_row(grid, iz);
-      }
-    return out;
-  }
-  double psi_edge(const CylindricalGrid &grid, int ir_edge, int iz) const
-  {
-    return f(grid.r_edge(ir_edge)) * g_row(grid, iz);
-  }
-  double psi_max(const CylindricalGrid &grid) const
-  {
-    double m = -HUGE_VAL;
-    for (int iz = 0; iz < grid.nz(); ++iz)
-      for (int ir = 1; ir < grid.nr(); ++ir) m = std::max(m, psi_edge(grid, ir, iz));
-    return m;
-  }
-  double psi_min(const CylindricalGrid &grid) const
-  {
-    double m = HUGE_VAL;
-    for (int iz = 0; iz < grid.nz(); ++iz)
-      for (int ir = 1; ir < grid.nr(); ++ir) m = std::min(m, psi_edge(grid, ir, iz));
-    return m;
-  }
-};
+using Psi = std::function<double(double r, double z)>;
 
-SeparableFlow single_roll(double amplitude)
+double row_average(const CylindricalGrid &grid, const Psi &psi, double r, int iz)
 {
-  return {[amplitude](double r) { return amplitude * std::sin(kPi * (r - kRi) / kL); }};
+  const double z1 = grid.z_edge(iz), z2 = grid.z_edge(iz + 1);
+  return quad([&](double z) { return psi(r, z); }, z1, z2) / (z2 - z1);
+}
+
+// The exact bin averages of j_z of the flow psi.
+std::vector<double> jz_of(const CylindricalGrid &grid, const Psi &psi)
+{
+  std::vector<double> out(grid.nbins());
+  for (int iz = 0; iz < grid.nz(); ++iz)
+    for (int ir = 0; ir < grid.nr(); ++ir) {
+      const double r1 = grid.r_edge(ir), r2 = grid.r_edge(ir + 1);
+      out[grid.bin(ir, iz)] = (row_average(grid, psi, r2, iz) - row_average(grid, psi, r1, iz)) /
+                              (0.5 * (r2 * r2 - r1 * r1));
+    }
+  return out;
+}
+
+// One roll filling the annulus: clockwise for a > 0.
+Psi single_roll(double a)
+{
+  return [a](double r, double z) {
+    return a * std::sin(kPi * (r - kRi) / kL) * std::sin(kPi * z / kH);
+  };
 }
 
 // Down at both walls, up in the middle: psi < 0 (amplitude a_in) in the inner
 // half, psi > 0 (amplitude a_out) in the outer half.
-SeparableFlow double_roll(double a_in, double a_out)
+Psi double_roll(double a_in, double a_out)
 {
-  return {[a_in, a_out](double r) {
-    const double x = r - kRi, s = std::sin(2.0 * kPi * x / kL);
+  return [a_in, a_out](double r, double z) {
+    const double x = r - kRi, s = std::sin(2.0 * kPi * x / kL) * std::sin(kPi * z / kH);
     return x < 0.5 * kL ? -a_in * s : -a_out * s;
-  }};
+  };
 }
 
-std::vector<std::vector<double>> noisy_blocks(const std::vector<double> &jz, int blocks,
-                                              double sigma, std::mt19937_64 &rng)
+enum class Corner { InnerBase, OuterBase, InnerTop, OuterTop };
+const Corner kCorners[] = {Corner::InnerBase, Corner::OuterBase, Corner::InnerTop,
+                           Corner::OuterTop};
+const char *corner_name(Corner c)
+{
+  switch (c) {
+  case Corner::InnerBase:
+    return "inner-base";
+  case Corner::OuterBase:
+    return "outer-base";
+  case Corner::InnerTop:
+    return "inner-top";
+  case Corner::OuterTop:
+    break;
+  }
+  return "outer-top";
+}
+
+// A compact cell of amplitude e in a corner, w wide and h high:
+// e sin(pi x' / w) sin(pi z' / h), x' the distance from the wall, z' from the
+// base or the top of the grid.
+Psi corner_cell(Corner corner, double e, double w = 2.5, double h = 3.0)
+{
+  return [=](double r, double z) {
+    const bool inner = corner == Corner::InnerBase || corner == Corner::InnerTop;
+    const bool base = corner == Corner::InnerBase || corner == Corner::OuterBase;
+    const double x = inner ? r - kRi : kRo - r, y = base ? z : kH - z;
+    if (x < 0.0 || x > w || y < 0.0 || y > h) return 0.0;
+    return e * std::sin(kPi * x / w) * std::sin(kPi * y / h);
+  };
+}
+
+Psi sum(const Psi &a, const Psi &b)
+{
+  return [a, b](double r, double z) { return a(r, z) + b(r, z); };
+}
+
+// psi mirrored about mid-gap (the inner wall becomes the outer one): a
+// clockwise roll becomes a counterclockwise one.
+Psi mirrored(const Psi &p)
+{
+  return [p](double r, double z) { return -p(kRi + kRo - r, z); };
+}
+
+struct Blocks {
+  std::vector<std::vector<double>> jz;
+};
+
+Blocks noisy_blocks(const std::vector<double> &jz, int blocks, double sigma, std::mt19937_64 &rng)
 {
   std::normal_distribution<double> noise(0.0, sigma);
-  std::vector<std::vector<double>> out(blocks, jz);
-  for (auto &b : out)
+  Blocks out;
+  out.jz.assign(blocks, jz);
+  for (auto &b : out.jz)
     for (double &v : b) v += noise(rng);
   return out;
 }
@@ -156,43 +184,83 @@ std::vector<double> block_mean(const std::vector<std::vector<double>> &blocks)
   return m;
 }
 
-RollClassification classify_blocks(const CylindricalGrid &grid,
-                                   const std::vector<std::vector<double>> &blocks,
-                                   double significance = 5.0)
+// The analysis input of blocks on a grid with every bin reliable and the
+// grains spread evenly over the heights (so the bulk top is 0.9 H).
+RollInput input_of(const CylindricalGrid &grid, const Blocks &b,
+                   double z_min = -std::numeric_limits<double>::infinity())
 {
-  return classify_rolls(grid, stream_function(grid, blocks), block_mean(blocks), significance);
+  RollInput in;
+  in.jz = block_mean(b.jz);
+  in.block_jz = b.jz;
+  in.reliable.assign(grid.nbins(), true);
+  in.count.assign(grid.nbins(), 20.0);
+  in.diameter = 1.0;
+  in.z_min = z_min;
+  return in;
 }
 
-// Expected standard error of psi on radial edge k of the block mean.
-double psi_standard_error(const CylindricalGrid &grid, int k, double sigma, int blocks)
+RollAnalysis analyse(const CylindricalGrid &grid, const Psi &flow, int blocks, double sigma,
+                     std::mt19937_64 &rng, const RollCriterion &criterion = {})
 {
-  double s = 0.0;
-  for (int i = 0; i < k; ++i) {
-    const double r1 = grid.r_edge(i), r2 = grid.r_edge(i + 1);
-    const double w = 0.5 * (r2 * r2 - r1 * r1);
-    s += w * w;
+  return analyse_rolls(grid, input_of(grid, noisy_blocks(jz_of(grid, flow), blocks, sigma, rng)),
+                       criterion);
+}
+
+// The blocks of the mirrored fields, edge for edge: each block's psi (net
+// flux removed) mirrored, turned back into j_z.
+Blocks mirror_blocks(const CylindricalGrid &grid, const Blocks &b)
+{
+  const int nr = grid.nr();
+  Blocks out;
+  for (const auto &jz : b.jz) {
+    const StreamFunction sf = stream_function(grid, jz);
+    std::vector<double> m(grid.nbins());
+    for (int iz = 0; iz < grid.nz(); ++iz)
+      for (int ir = 0; ir < nr; ++ir) {
+        const double r1 = grid.r_edge(ir), r2 = grid.r_edge(ir + 1);
+        const double p1 = -sf.at(nr - ir, iz), p2 = -sf.at(nr - ir - 1, iz);
+        m[grid.bin(ir, iz)] = (p2 - p1) / (0.5 * (r2 * r2 - r1 * r1));
+      }
+    out.jz.push_back(std::move(m));
   }
-  return sigma * std::sqrt(s / blocks);
+  return out;
 }
 
-// The column with the largest sum over z of j_z (brute force).
-double upflow_of(const CylindricalGrid &grid, const std::vector<double> &jz)
+RollClass mirror_class(RollClass c)
 {
-  int best = 0;
-  double best_sum = -HUGE_VAL;
-  for (int ir = 0; ir < grid.nr(); ++ir) {
-    double s = 0.0;
-    for (int iz = 0; iz < grid.nz(); ++iz) s += jz[grid.bin(ir, iz)];
-    if (s > best_sum) {
-      best_sum = s;
-      best = ir;
+  if (c == RollClass::Clockwise) return RollClass::Counterclockwise;
+  if (c == RollClass::Counterclockwise) return RollClass::Clockwise;
+  return c;
+}
+
+// The largest (sign +1) or smallest (-1) exact psi over the interior edges.
+double extreme_of(const CylindricalGrid &grid, const Psi &psi, int sign)
+{
+  double best = 0.0;
+  for (int iz = 0; iz < grid.nz(); ++iz)
+    for (int k = 1; k < grid.nr(); ++k) {
+      const double p = row_average(grid, psi, grid.r_edge(k), iz);
+      if (sign * p > sign * best) best = p;
     }
-  }
-  return grid.r_centre(best);
+  return best;
 }
 
+int count_kind(const RollAnalysis &a, CellKind kind)
+{
+  return static_cast<int>(std::count_if(a.cells.begin(), a.cells.end(),
+                                        [kind](const RollCell &c) { return c.kind == kind; }));
+}
+
+// Grid 22 x 20 (dr = dz = 0.5), B = 30 blocks, noise sigma = 1 per bin and
+// block: the standard error of psi is ~2 at mid-radius, so a roll of
+// amplitude 100 stands 20-50 errors clear, as the showcase rolls do
+// (30-50 errors in 50 s of averaging).
 constexpr int kBlocks = 30;
 constexpr double kSigma = 1.0;
+constexpr double kA = 100.0;
+// Corner eddies of 0.35 A make counter-rotating cells of about 0.2 A,
+// confined to a quarter of the bulk's height: the eddies the showcases show.
+constexpr double kEddy = 0.35 * kA;
 
 }    // namespace
 
@@ -201,50 +269,52 @@ constexpr double kSigma = 1.0;
 
 TEST(StreamFunction, ExactForAnalyticIncompressibleFlow)
 {
-  // psi = A sin(pi x / L) sin(pi z / H) (1 + c r z), x = r - R_i: not
-  // separable, zero on both walls, so the net flux through r_hi vanishes.
+  // psi = A sin(pi x / L) sin(pi z / H) (1 + c r z): not separable, zero on
+  // both walls, so the net flux of every row vanishes and psi is exact.
   const double A = 7.3, c = 0.3 / (kRo * kH);
-  auto psi_exact = [=](double r, double z) {
+  const Psi exact = [=](double r, double z) {
     return A * std::sin(kPi * (r - kRi) / kL) * std::sin(kPi * z / kH) * (1.0 + c * r * z);
   };
-  // r j_z = d psi / dr, differentiated by hand.
-  auto r_jz = [=](double r, double z) {
-    const double x = r - kRi;
-    return A * std::sin(kPi * z / kH) *
-           (kPi / kL * std::cos(kPi * x / kL) * (1.0 + c * r * z) + std::sin(kPi * x / kL) * c * z);
-  };
   const CylindricalGrid grid = make_grid(22, 15);
-  std::vector<double> jz(grid.nbins());
-  for (int iz = 0; iz < grid.nz(); ++iz)
-    for (int ir = 0; ir < grid.nr(); ++ir) {
-      const double r1 = grid.r_edge(ir), r2 = grid.r_edge(ir + 1);
-      const double z1 = grid.z_edge(iz), z2 = grid.z_edge(iz + 1);
-      const double flux = quad(
-          [&](double z) { return quad([&](double r) { return r_jz(r, z); }, r1, r2); }, z1, z2);
-      // Volume average with weight r: divide by (r2^2 - r1^2) / 2 dz.
-      jz[grid.bin(ir, iz)] = flux / (0.5 * (r2 * r2 - r1 * r1) * (z2 - z1));
-    }
-  const StreamFunction sf = stream_function(grid, jz);
+  const StreamFunction sf = stream_function(grid, jz_of(grid, exact));
   ASSERT_EQ(sf.nr_edges, grid.nr() + 1);
   ASSERT_EQ(sf.nz, grid.nz());
   ASSERT_EQ(sf.psi.size(), static_cast<std::size_t>(sf.nr_edges * sf.nz));
   ASSERT_EQ(sf.error.size(), sf.psi.size());
+  ASSERT_EQ(sf.net.size(), static_cast<std::size_t>(sf.nz));
   double worst = 0.0;
   for (int iz = 0; iz < grid.nz(); ++iz) {
-    const double z1 = grid.z_edge(iz), z2 = grid.z_edge(iz + 1);
     for (int ir = 0; ir <= grid.nr(); ++ir) {
-      const double r = grid.r_edge(ir);
-      const double expected = quad([&](double z) { return psi_exact(r, z); }, z1, z2) / (z2 - z1);
-      worst = std::max(worst, std::fabs(sf.at(ir, iz) - expected));
+      worst =
+          std::max(worst, std::fabs(sf.at(ir, iz) - row_average(grid, exact, grid.r_edge(ir), iz)));
       EXPECT_EQ(sf.error_at(ir, iz), 0.0);
     }
     EXPECT_EQ(sf.at(0, iz), 0.0);
+    EXPECT_EQ(sf.at(grid.nr(), iz), 0.0);
+    EXPECT_LT(std::fabs(sf.net[iz]), kRoundOff * A);
   }
   EXPECT_LT(worst, kRoundOff * A);
   // The check has teeth: psi at the row centre instead of the row average
   // differs by far more than round-off.
   const int iz = grid.nz() / 2, ir = grid.nr() / 2;
-  EXPECT_GT(std::fabs(sf.at(ir, iz) - psi_exact(grid.r_edge(ir), grid.z_centre(iz))), 1e-4 * A);
+  EXPECT_GT(std::fabs(sf.at(ir, iz) - exact(grid.r_edge(ir), grid.z_centre(iz))), 1e-4 * A);
+}
+
+TEST(StreamFunction, NetFluxIsRemovedEvenly)
+{
+  // A uniform up-flux u on top of a roll: the row's net flux is u times the
+  // row's area / 2 (psi units), and psi is the roll's alone.
+  const CylindricalGrid grid = make_grid();
+  const double u = 0.7;
+  std::vector<double> jz = jz_of(grid, single_roll(kA));
+  const StreamFunction roll = stream_function(grid, jz);
+  for (double &v : jz) v += u;
+  const StreamFunction sf = stream_function(grid, jz);
+  for (int iz = 0; iz < grid.nz(); ++iz) {
+    EXPECT_NEAR(sf.net[iz], u * 0.5 * (kRo * kRo - kRi * kRi), kRoundOff * kA);
+    for (int ir = 0; ir <= grid.nr(); ++ir)
+      EXPECT_NEAR(sf.at(ir, iz), roll.at(ir, iz), kRoundOff * kA);
+  }
 }
 
 TEST(StreamFunction, BlockMeanAndStandardError)
@@ -253,33 +323,46 @@ TEST(StreamFunction, BlockMeanAndStandardError)
   const CylindricalGrid grid = make_grid(22, 2000);
   const int blocks = 20;
   const double sigma = 0.5;
-  const SeparableFlow flow = single_roll(40.0);
-  const std::vector<double> jz = flow.jz(grid);
+  const Psi flow = single_roll(40.0);
   std::mt19937_64 rng(12345);
-  const auto b = noisy_blocks(jz, blocks, sigma, rng);
-  const StreamFunction sf = stream_function(grid, b);
-  const StreamFunction of_mean = stream_function(grid, block_mean(b));
-
+  const Blocks b = noisy_blocks(jz_of(grid, flow), blocks, sigma, rng);
+  const StreamFunction sf = stream_function(grid, b.jz);
+  const StreamFunction of_mean = stream_function(grid, block_mean(b.jz));
+  // The standard error of psi on edge k: psi(k) = sum_i a_i (1[i < k] - w_k)
+  // j_i with a_i = (r_{i+1}^2 - r_i^2) / 2 and w_k the area fraction inside
+  // r_k (the net flux removal), so Var = sigma^2 / B sum_i c_ik^2.
+  const int nr = grid.nr();
+  auto expected_error = [&](int k) {
+    const double r0 = grid.r_edge(0), area = grid.r_edge(nr) * grid.r_edge(nr) - r0 * r0;
+    const double w = (grid.r_edge(k) * grid.r_edge(k) - r0 * r0) / area;
+    double s = 0.0;
+    for (int i = 0; i < nr; ++i) {
+      const double a =
+          0.5 * (grid.r_edge(i + 1) * grid.r_edge(i + 1) - grid.r_edge(i) * grid.r_edge(i));
+      const double c = a * ((i < k ? 1.0 : 0.0) - w);
+      s += c * c;
+    }
+    return sigma * std::sqrt(s / blocks);
+  };
   // psi is linear in j_z: the mean of the blocks' psi is the psi of the mean.
   double worst = 0.0, z2 = 0.0, ratio2 = 0.0;
   int count = 0;
   for (int iz = 0; iz < grid.nz(); ++iz) {
     EXPECT_EQ(sf.at(0, iz), 0.0);
     EXPECT_EQ(sf.error_at(0, iz), 0.0);
-    for (int ir = 1; ir <= grid.nr(); ++ir) {
+    for (int ir = 1; ir < nr; ++ir) {
       worst = std::max(worst, std::fabs(sf.at(ir, iz) - of_mean.at(ir, iz)));
-      const double se = psi_standard_error(grid, ir, sigma, blocks);
-      const double z = (sf.at(ir, iz) - flow.psi_edge(grid, ir, iz)) / se;
+      const double se = expected_error(ir);
+      const double z = (sf.at(ir, iz) - row_average(grid, flow, grid.r_edge(ir), iz)) / se;
       z2 += z * z;
       ratio2 += std::pow(sf.error_at(ir, iz) / se, 2);
       ++count;
     }
   }
   EXPECT_LT(worst, kRoundOff * 40.0);
-  // Each z is N(0, 1), so <z^2> = 1. The 22 edges of a row are correlated
-  // (cumulative sums), the 2000 rows independent: the mean of z^2 over a row
-  // has variance <= 2, over all rows <= 2 / 2000, sd <= 0.032; tolerance
-  // 0.13 (4 sd).
+  // Each z is N(0, 1), so <z^2> = 1. The 21 edges of a row are correlated,
+  // the 2000 rows independent: the mean of z^2 over a row has variance
+  // <= 2, over all rows <= 2 / 2000, sd <= 0.032; tolerance 0.13 (4 sd).
   EXPECT_NEAR(z2 / count, 1.0, 0.13);
   // s^2 / sigma^2 over B blocks has mean 1 and variance 2 / (B - 1): over
   // 2000 independent rows the mean has sd <= sqrt(2 / 19 / 2000) = 0.0073;
@@ -290,14 +373,16 @@ TEST(StreamFunction, BlockMeanAndStandardError)
 TEST(StreamFunction, OneBlockHasUnknownErrors)
 {
   const CylindricalGrid grid = make_grid();
-  const std::vector<std::vector<double>> one(1, single_roll(10.0).jz(grid));
+  const std::vector<std::vector<double>> one(1, jz_of(grid, single_roll(10.0)));
   const StreamFunction sf = stream_function(grid, one);
   const StreamFunction direct = stream_function(grid, one.front());
   for (std::size_t i = 0; i < sf.psi.size(); ++i) {
     EXPECT_DOUBLE_EQ(sf.psi[i], direct.psi[i]);
     EXPECT_TRUE(std::isnan(sf.error[i]));
   }
-  EXPECT_EQ(classify_rolls(grid, sf, one.front()).roll_class, RollClass::Unclear);
+  Blocks b;
+  b.jz = one;
+  EXPECT_EQ(analyse_rolls(grid, input_of(grid, b)).roll_class, RollClass::Unclear);
 }
 
 TEST(StreamFunction, RejectsMismatchedFields)
@@ -308,341 +393,567 @@ TEST(StreamFunction, RejectsMismatchedFields)
   std::vector<std::vector<double>> b(3, std::vector<double>(grid.nbins()));
   b[1].pop_back();
   EXPECT_THROW(stream_function(grid, b), std::invalid_argument);
-  const StreamFunction other = stream_function(make_grid(21, 20), std::vector<double>(21 * 20));
-  EXPECT_THROW(classify_rolls(grid, other, std::vector<double>(grid.nbins())),
-               std::invalid_argument);
-  const StreamFunction sf = stream_function(grid, std::vector<double>(grid.nbins()));
-  EXPECT_THROW(classify_rolls(grid, sf, std::vector<double>(3)), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------
-// Classification
-//
-// Grid 22 x 20 (dr = dz = 0.5), B = 30 blocks, noise sigma = 1 per bin and
-// block: the standard error of psi at mid-radius is ~2, at r_hi ~5, so a
-// roll of amplitude 100 stands 20-50 errors clear of the threshold of 5.
+// The criterion
 
-TEST(Rolls, ClassNames)
+TEST(Rolls, Names)
 {
   EXPECT_STREQ(roll_class_name(RollClass::Unclear), "unclear");
   EXPECT_STREQ(roll_class_name(RollClass::Clockwise), "clockwise");
   EXPECT_STREQ(roll_class_name(RollClass::Counterclockwise), "counterclockwise");
   EXPECT_STREQ(roll_class_name(RollClass::Double), "double");
   EXPECT_STREQ(roll_class_name(static_cast<RollClass>(17)), "unclear");
+  EXPECT_STREQ(annulus::cell_kind_name(CellKind::Roll), "roll");
+  EXPECT_STREQ(annulus::cell_kind_name(CellKind::Eddy), "eddy");
+  EXPECT_STREQ(annulus::cell_kind_name(CellKind::Cell), "cell");
+  EXPECT_STREQ(annulus::wall_verdict_name(WallVerdict::Carries), "carries");
+  EXPECT_STREQ(annulus::wall_verdict_name(WallVerdict::Free), "free");
+  EXPECT_STREQ(annulus::wall_verdict_name(WallVerdict::Undecided), "undecided");
 }
 
-TEST(Rolls, CellsSitOnEdgesAndRowCentres)
+TEST(Rolls, BadCriterionNamesTheKeyAndValue)
 {
-  // Noise-free fields with unit errors put in by hand: the extrema are
-  // unique, on radial edges (r) and at row centres (z). nz = 21 puts a row
-  // centre at H/2; the edge 11 of 22 is at R_i + L/2.
-  const CylindricalGrid grid = make_grid(22, 21);
-  for (double amplitude : {100.0, -100.0}) {
-    const std::vector<double> jz = single_roll(amplitude).jz(grid);
-    StreamFunction sf = stream_function(grid, jz);
-    sf.error.assign(sf.psi.size(), 1.0);
-    const RollClassification c = classify_rolls(grid, sf, jz);
-    const annulus::RollCell &cell = amplitude > 0 ? c.positive : c.negative;
-    EXPECT_EQ(c.roll_class, amplitude > 0 ? RollClass::Clockwise : RollClass::Counterclockwise);
-    EXPECT_NEAR(cell.r, kRi + 0.5 * kL, 1e-12);
-    EXPECT_NEAR(cell.z, 0.5 * kH, 1e-12);
-    EXPECT_DOUBLE_EQ(cell.psi, sf.at(11, 10));
-    EXPECT_EQ(cell.error, 1.0);
-    EXPECT_DOUBLE_EQ(c.strength, sf.at(11, 10));
+  EXPECT_EQ(annulus::criterion_error(RollCriterion{}), "");
+  struct Case {
+    double RollCriterion::*field;
+    double value;
+    const char *message;
+  };
+  const Case cases[] = {
+      {&RollCriterion::wall_band, 0.0, "wall_band must be > 0 (grain diameters), got 0"},
+      {&RollCriterion::wall_band, -1.0, "wall_band must be > 0 (grain diameters), got -1"},
+      {&RollCriterion::wall_band, NAN, "wall_band must be > 0 (grain diameters), got nan"},
+      {&RollCriterion::bulk_fraction, 0.0, "bulk_fraction must be in (0, 1], got 0"},
+      {&RollCriterion::bulk_fraction, 1.5, "bulk_fraction must be in (0, 1], got 1.5"},
+      {&RollCriterion::height_fraction, 0.0, "height_fraction must be in (0, 1], got 0"},
+      {&RollCriterion::height_fraction, 2.0, "height_fraction must be in (0, 1], got 2"},
+      {&RollCriterion::flux_fraction, -0.1, "flux_fraction must be in [0, 1), got -0.1"},
+      {&RollCriterion::flux_fraction, 1.0, "flux_fraction must be in [0, 1), got 1"},
+      {&RollCriterion::significance, 0.0, "significance must be > 0, got 0"},
+      {&RollCriterion::significance, INFINITY, "significance must be > 0, got inf"},
+      {&RollCriterion::cell_significance, -2.0, "cell_significance must be > 0, got -2"}};
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(9);
+  const RollInput in = input_of(grid, noisy_blocks(jz_of(grid, single_roll(kA)), 5, kSigma, rng));
+  for (const Case &c : cases) {
+    RollCriterion criterion;
+    criterion.*c.field = c.value;
+    EXPECT_EQ(annulus::criterion_error(criterion), c.message);
+    EXPECT_THROW(analyse_rolls(grid, in, criterion), std::invalid_argument);
   }
-  // Double roll: the extrema of sin(2 pi x / L) at x = L/4, 3L/4 fall
-  // between edges; with nr = 44 (dr = 0.25) they are the edges 11 and 33.
-  const CylindricalGrid fine = make_grid(44, 21);
-  const std::vector<double> jz = double_roll(60.0, 100.0).jz(fine);
-  StreamFunction sf = stream_function(fine, jz);
-  sf.error.assign(sf.psi.size(), 1.0);
-  const RollClassification c = classify_rolls(fine, sf, jz);
-  EXPECT_EQ(c.roll_class, RollClass::Double);
-  EXPECT_NEAR(c.negative.r, kRi + 0.25 * kL, 1e-12);
-  EXPECT_NEAR(c.positive.r, kRi + 0.75 * kL, 1e-12);
-  EXPECT_NEAR(c.negative.z, 0.5 * kH, 1e-12);
-  EXPECT_DOUBLE_EQ(c.negative.psi, sf.at(11, 10));
-  EXPECT_DOUBLE_EQ(c.positive.psi, sf.at(33, 10));
-  EXPECT_DOUBLE_EQ(c.strength, -sf.at(11, 10));
+  // Bands wider than half the gap: 11 diameters on a 22-bin grid of 0.5.
+  RollCriterion wide;
+  wide.wall_band = 5.5;
+  EXPECT_EQ(annulus::criterion_error(wide, grid, 1.0), "");
+  wide.wall_band = 5.8;
+  EXPECT_EQ(annulus::criterion_error(wide, grid, 1.0),
+            "wall_band 5.8 (grain diameters; 12 bins of 0.5 diameters) is wider than half the "
+            "grid's radial range (22 bins)");
+  // No analysis then, and the reason; psi is still there.
+  const RollAnalysis none = analyse_rolls(grid, in, wide);
+  EXPECT_EQ(none.skipped, annulus::criterion_error(wide, grid, 1.0));
+  EXPECT_EQ(none.roll_class, RollClass::Unclear);
+  EXPECT_TRUE(none.cells.empty());
+  EXPECT_EQ(none.psi.psi.size(), static_cast<std::size_t>((grid.nr() + 1) * grid.nz()));
+  EXPECT_EQ(analyse_rolls(grid, in).skipped, "");
+  // A single radial bin leaves no room for a band.
+  EXPECT_NE(annulus::criterion_error(RollCriterion{}, make_grid(1, 20), 1.0), "");
 }
 
-TEST(Rolls, CellMustHaveItsSign)
+TEST(Rolls, RejectsMismatchedInput)
 {
-  // A uniform up-flux (not mass conserving; a check of the rule only): psi
-  // grows from r_lo, so the smallest interior psi is positive and must not
-  // count as a negative cell, which would make this a "double" roll.
   const CylindricalGrid grid = make_grid();
-  const std::vector<double> up(grid.nbins(), 1.0);
-  StreamFunction sf = stream_function(grid, up);
-  sf.error.assign(sf.psi.size(), 0.01);
-  const RollClassification c = classify_rolls(grid, sf, up);
-  EXPECT_GT(c.negative.psi, 0.0);
-  EXPECT_FALSE(c.negative.significant);
-  EXPECT_EQ(c.roll_class, RollClass::Clockwise);
-  // And the same with the flux reversed.
-  const std::vector<double> down(grid.nbins(), -1.0);
-  sf = stream_function(grid, down);
-  sf.error.assign(sf.psi.size(), 0.01);
-  const RollClassification d = classify_rolls(grid, sf, down);
-  EXPECT_LT(d.positive.psi, 0.0);
-  EXPECT_FALSE(d.positive.significant);
-  EXPECT_EQ(d.roll_class, RollClass::Counterclockwise);
+  std::mt19937_64 rng(10);
+  RollInput in = input_of(grid, noisy_blocks(jz_of(grid, single_roll(kA)), 5, kSigma, rng));
+  RollInput bad = in;
+  bad.jz.pop_back();
+  EXPECT_THROW(analyse_rolls(grid, bad), std::invalid_argument);
+  bad = in;
+  bad.block_jz[2].push_back(0.0);
+  EXPECT_THROW(analyse_rolls(grid, bad), std::invalid_argument);
+  bad = in;
+  bad.reliable.resize(3);
+  EXPECT_THROW(analyse_rolls(grid, bad), std::invalid_argument);
+  bad = in;
+  bad.count.clear();
+  EXPECT_THROW(analyse_rolls(grid, bad), std::invalid_argument);
+  bad = in;
+  bad.diameter = 0.0;
+  EXPECT_THROW(analyse_rolls(grid, bad), std::invalid_argument);
 }
 
-TEST(Rolls, NoisyClockwiseRoll)
+// ---------------------------------------------------------------------------
+// Single, double, noise
+
+TEST(Rolls, SingleRollsOfBothSenses)
 {
   const CylindricalGrid grid = make_grid();
-  const SeparableFlow flow = single_roll(100.0);
-  const std::vector<double> jz = flow.jz(grid);
-  std::mt19937_64 rng(1);
-  const RollClassification c = classify_blocks(grid, noisy_blocks(jz, kBlocks, kSigma, rng));
-  EXPECT_EQ(c.roll_class, RollClass::Clockwise);
-  EXPECT_DOUBLE_EQ(c.significance, 5.0);
-  EXPECT_TRUE(c.positive.significant);
-  EXPECT_FALSE(c.negative.significant);
-  // Strength = the positive cell's psi: the exact maximum up to noise. The
-  // noisy maximum is biased up by at most the largest noise among the
-  // near-maximal edges, well inside 5 errors.
-  EXPECT_GT(c.strength, 0.0);
-  EXPECT_DOUBLE_EQ(c.strength, c.positive.psi);
-  EXPECT_DOUBLE_EQ(c.strength_error, c.positive.error);
-  EXPECT_NEAR(c.strength, flow.psi_max(grid), 5.0 * c.strength_error);
-  // The error is the expected standard error at that edge within the
-  // scatter of a 30-block estimate (relative sd 1/sqrt(58) = 0.13; 4 sd).
-  const int k = static_cast<int>(std::lround((c.positive.r - kRi) / grid.dr()));
-  EXPECT_NEAR(c.strength_error / psi_standard_error(grid, k, kSigma, kBlocks), 1.0, 0.52);
-  // The cell centre: psi is flat at its maximum (it drops by 4% of A two bins
-  // away, 2 errors), so the noisy extremum lies within 2 bins of (R_i + L/2,
-  // H/2).
-  EXPECT_NEAR(c.positive.r, kRi + 0.5 * kL, 2.0 * grid.dr() + 1e-12);
-  EXPECT_NEAR(c.positive.z, 0.5 * kH, 2.0 * grid.dz() + 1e-12);
-  // Up-flow at the inner wall: the column flux, prop. to cos(pi x / L) / r,
-  // falls steeply outwards (48.3 for the innermost column, 41.8 for the
-  // next), against a column noise of 0.41.
-  EXPECT_DOUBLE_EQ(upflow_of(grid, jz), grid.r_centre(0));
-  EXPECT_DOUBLE_EQ(c.upflow_radius, grid.r_centre(0));
+  for (double a : {kA, -kA}) {
+    std::mt19937_64 rng(a > 0 ? 1 : 2);
+    const Psi flow = single_roll(a);
+    const RollAnalysis r = analyse(grid, flow, kBlocks, kSigma, rng);
+    const bool cw = a > 0;
+    EXPECT_EQ(r.roll_class, cw ? RollClass::Clockwise : RollClass::Counterclockwise);
+    // The roll is the one cell listed: the whole annulus, both walls.
+    ASSERT_EQ(r.cells.size(), 1u);
+    const RollCell &c = r.cells[0];
+    EXPECT_EQ(c.kind, CellKind::Roll);
+    EXPECT_EQ(c.sign, cw ? 1 : -1);
+    EXPECT_TRUE(c.touches_inner && c.touches_outer && c.touches_base);
+    EXPECT_GT(c.height_share, 0.9);
+    // Strength = the roll cell's extreme: the exact extreme up to noise (the
+    // noisy maximum is biased up by at most the largest noise among the
+    // near-maximal edges, within 5 errors).
+    EXPECT_DOUBLE_EQ(r.strength, c.psi);
+    EXPECT_NEAR(r.strength, extreme_of(grid, flow, cw ? 1 : -1), 5.0 * r.strength_error);
+    EXPECT_NEAR(c.r, kRi + 0.5 * kL, 2.0 * grid.dr() + 1e-12);
+    EXPECT_NEAR(c.z, 0.5 * kH, 2.0 * grid.dz() + 1e-12);
+    // The walls: down at one through every bulk row but the lowest and
+    // highest, where sin(pi z / H) falls below the flux threshold; up at the
+    // other.
+    const annulus::WallFlux &down = cw ? r.outer : r.inner, &up = cw ? r.inner : r.outer;
+    EXPECT_EQ(down.verdict, WallVerdict::Carries);
+    EXPECT_EQ(up.verdict, WallVerdict::Free);
+    EXPECT_EQ(r.bulk_rows, 18);    // centres 0.25 to 8.75: 90% of the grains below 9
+    EXPECT_GE(down.down, 14);
+    EXPECT_GE(up.up, 16);
+    // The order parameter: the up-flow wall carries no down-flux at all, so
+    // it is exactly 0 (clockwise) or 1 (counterclockwise), and so are all
+    // its jackknife values.
+    EXPECT_DOUBLE_EQ(r.order, cw ? 0.0 : 1.0);
+    EXPECT_DOUBLE_EQ(r.order_error, 0.0);
+  }
 }
 
-TEST(Rolls, NoisyCounterclockwiseRoll)
+TEST(Rolls, DoubleRollAndItsOrderParameter)
 {
+  // Inner (counterclockwise) cell half as strong as the outer one: in the
+  // noise-free field the band edges (2 diameters from each wall) see
+  // D_i / D_o = 1/2 on every row, so the order parameter is exactly 1/3.
   const CylindricalGrid grid = make_grid();
-  const SeparableFlow flow = single_roll(-100.0);
-  const std::vector<double> jz = flow.jz(grid);
-  std::mt19937_64 rng(2);
-  const RollClassification c = classify_blocks(grid, noisy_blocks(jz, kBlocks, kSigma, rng));
-  EXPECT_EQ(c.roll_class, RollClass::Counterclockwise);
-  EXPECT_FALSE(c.positive.significant);
-  EXPECT_TRUE(c.negative.significant);
-  EXPECT_LT(c.strength, 0.0);
-  EXPECT_DOUBLE_EQ(c.strength, c.negative.psi);
-  EXPECT_DOUBLE_EQ(c.strength_error, c.negative.error);
-  EXPECT_NEAR(c.strength, flow.psi_min(grid), 5.0 * c.strength_error);
-  EXPECT_NEAR(c.negative.r, kRi + 0.5 * kL, 2.0 * grid.dr() + 1e-12);
-  EXPECT_NEAR(c.negative.z, 0.5 * kH, 2.0 * grid.dz() + 1e-12);
-  // Up-flow near the outer wall. The column flux, prop. to
-  // -cos(pi x / L) / r, peaks at r = 13.75 (12.91) but is flat there: 12.85,
-  // 12.72 and 12.51 at 13.25, 14.25 and 12.75, 11.87 at 12.25, 10.93 at
-  // 11.75; the column noise is 0.41. The noisy maximum is among the outer
-  // five columns (the sixth is 4.8 noise sd below the peak).
-  EXPECT_DOUBLE_EQ(upflow_of(grid, jz), grid.r_centre(grid.nr() - 2));
-  EXPECT_GE(c.upflow_radius, grid.r_centre(grid.nr() - 5));
-}
-
-TEST(Rolls, NoisyDoubleRoll)
-{
-  const CylindricalGrid grid = make_grid();
-  // Inner (negative) cell weaker than the outer (positive) one.
-  const SeparableFlow flow = double_roll(60.0, 100.0);
-  const std::vector<double> jz = flow.jz(grid);
+  const Psi flow = double_roll(50.0, kA);
+  {
+    Blocks exact;
+    exact.jz.assign(4, jz_of(grid, flow));
+    RollInput in = input_of(grid, exact);
+    const RollAnalysis r = analyse_rolls(grid, in);
+    EXPECT_NEAR(r.order, 1.0 / 3.0, 1e-12);
+  }
   std::mt19937_64 rng(3);
-  const RollClassification c = classify_blocks(grid, noisy_blocks(jz, kBlocks, kSigma, rng));
-  EXPECT_EQ(c.roll_class, RollClass::Double);
-  EXPECT_TRUE(c.positive.significant);
-  EXPECT_TRUE(c.negative.significant);
-  // Cells at R_i + L/4 (negative) and R_i + 3L/4 (positive), within 2 bins
-  // (psi drops by 8% two bins from the maximum of sin(2 pi x / L)).
-  EXPECT_NEAR(c.negative.r, kRi + 0.25 * kL, 2.0 * grid.dr() + 1e-12);
-  EXPECT_NEAR(c.positive.r, kRi + 0.75 * kL, 2.0 * grid.dr() + 1e-12);
-  EXPECT_NEAR(c.negative.z, 0.5 * kH, 2.0 * grid.dz() + 1e-12);
-  EXPECT_NEAR(c.positive.z, 0.5 * kH, 2.0 * grid.dz() + 1e-12);
-  // Strength: the weaker (inner) cell's magnitude, > 0.
-  EXPECT_GT(c.strength, 0.0);
-  EXPECT_DOUBLE_EQ(c.strength, -c.negative.psi);
-  EXPECT_DOUBLE_EQ(c.strength_error, c.negative.error);
-  EXPECT_NEAR(c.strength, -flow.psi_min(grid), 5.0 * c.strength_error);
-  // Up-flow in between: the column just outside mid-radius (r = 9.25)
-  // carries 38.8 against 33.8 for the next one and 24.6 for the one inside,
-  // with a column noise of 0.41.
-  EXPECT_DOUBLE_EQ(upflow_of(grid, jz), kRi + 0.5 * kL + 0.5 * grid.dr());
-  EXPECT_DOUBLE_EQ(c.upflow_radius, kRi + 0.5 * kL + 0.5 * grid.dr());
+  const RollAnalysis r = analyse(grid, flow, kBlocks, kSigma, rng);
+  EXPECT_EQ(r.roll_class, RollClass::Double);
+  EXPECT_EQ(r.inner.verdict, WallVerdict::Carries);
+  EXPECT_EQ(r.outer.verdict, WallVerdict::Carries);
+  EXPECT_EQ(count_kind(r, CellKind::Roll), 2);
+  // Strength: the weaker (inner) roll's magnitude, > 0.
+  EXPECT_GT(r.strength, 0.0);
+  EXPECT_NEAR(r.strength, -extreme_of(grid, flow, -1), 5.0 * r.strength_error);
+  EXPECT_NEAR(r.order, 1.0 / 3.0, 4.0 * r.order_error);
+  // The up-flow between the cells, at mid-gap.
+  EXPECT_NEAR(r.upflow_radius, kRi + 0.5 * kL, grid.dr());
+}
+
+TEST(Rolls, OrderParameterErrorIsRight)
+{
+  // The jackknife error over the blocks against the scatter of the order
+  // parameter over seeds: z = (order - 1/3) / error has unit variance. Over
+  // 300 seeds the sample variance of a unit normal has sd 0.082; tolerance
+  // 0.8 to 1.25 (the jackknife's own scatter widens z a little: Student-t
+  // on 29 degrees of freedom has variance 1.07).
+  const CylindricalGrid grid = make_grid();
+  const Psi flow = double_roll(50.0, kA);
+  const std::vector<double> jz = jz_of(grid, flow);
+  std::mt19937_64 rng(33);
+  double z2 = 0.0;
+  const int trials = 300;
+  for (int t = 0; t < trials; ++t) {
+    const RollAnalysis r =
+        analyse_rolls(grid, input_of(grid, noisy_blocks(jz, kBlocks, 3.0 * kSigma, rng)));
+    ASSERT_TRUE(std::isfinite(r.order_error));
+    z2 += std::pow((r.order - 1.0 / 3.0) / r.order_error, 2);
+  }
+  const double variance = z2 / trials;
+  std::printf("order parameter: var of (order - exact) / jackknife error over %d seeds = %.3f\n",
+              trials, variance);
+  EXPECT_GT(variance, 0.8);
+  EXPECT_LT(variance, 1.25);
+}
+
+TEST(Rolls, WeakFullHeightSecondCellMakesADoubleRoll)
+{
+  // A clockwise roll with a second, counterclockwise cell along the inner
+  // wall a quarter as strong but through the whole height: a double roll
+  // (its down-flux passes the flux threshold, a fifth of the outer wall's
+  // mean, wherever sin(pi z / H) > 0.51: 13 of the 18 bulk rows). Ten times
+  // weaker it is a secondary cell of a clockwise roll.
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(4);
+  const RollAnalysis weak = analyse(grid, double_roll(0.25 * kA, kA), kBlocks, kSigma, rng);
+  EXPECT_EQ(weak.roll_class, RollClass::Double);
+  EXPECT_NEAR(weak.order, 0.2, 4.0 * weak.order_error);
+  const RollAnalysis faint = analyse(grid, double_roll(0.025 * kA, kA), kBlocks, 0.1 * kSigma, rng);
+  EXPECT_EQ(faint.roll_class, RollClass::Clockwise);
+  EXPECT_EQ(faint.inner.verdict, WallVerdict::Free);
 }
 
 TEST(Rolls, InvertedDoubleRollIsUnclear)
 {
-  // Up at both walls, down in between: both cells significant but the
-  // positive one inside; not a roll pattern of the convention.
+  // Up at both walls, down in between: no wall carries a down-flow.
   const CylindricalGrid grid = make_grid();
-  const SeparableFlow flow = double_roll(-100.0, -100.0);
-  std::mt19937_64 rng(4);
-  const RollClassification c =
-      classify_blocks(grid, noisy_blocks(flow.jz(grid), kBlocks, kSigma, rng));
-  EXPECT_TRUE(c.positive.significant);
-  EXPECT_TRUE(c.negative.significant);
-  EXPECT_LT(c.positive.r, c.negative.r);
-  EXPECT_EQ(c.roll_class, RollClass::Unclear);
-  EXPECT_EQ(c.strength, 0.0);
-  EXPECT_EQ(c.strength_error, 0.0);
-}
-
-TEST(Rolls, WeakRollBelowThresholdIsUnclear)
-{
-  // Amplitude 3 with errors ~2 at mid-radius: psi / error ~ 1.5 < 5. The
-  // extremum still picks up noise (the noise-only maximum is ~3 errors), so
-  // such a roll is occasionally called: measured 1.1% of 10000 seeds.
-  // Allow 3% of 1000 (expected 11, Poisson P(>= 30) ~ 1e-6).
-  const CylindricalGrid grid = make_grid();
-  const SeparableFlow flow = single_roll(3.0);
-  const std::vector<double> jz = flow.jz(grid);
   std::mt19937_64 rng(5);
-  const int trials = 1000;
-  int called = 0, positive_psi = 0;
-  for (int t = 0; t < trials; ++t) {
-    const RollClassification weak = classify_blocks(grid, noisy_blocks(jz, kBlocks, kSigma, rng));
-    if (weak.roll_class != RollClass::Unclear) {
-      ++called;
-    } else {
-      EXPECT_EQ(weak.strength, 0.0);
-      EXPECT_EQ(weak.strength_error, 0.0);
-    }
-    if (weak.positive.psi > 0.0) ++positive_psi;
-  }
-  std::printf("weak roll (psi / error ~ 1.5), %d trials: called %d\n", trials, called);
-  EXPECT_LE(called, trials * 3 / 100);
-  EXPECT_EQ(positive_psi, trials);
-  // The same roll with ten times less noise (psi / error ~ 15) is always
-  // found: missing it needs a 10-sd fluctuation.
-  for (int t = 0; t < 100; ++t) {
-    const RollClassification clear =
-        classify_blocks(grid, noisy_blocks(jz, kBlocks, 0.1 * kSigma, rng));
-    EXPECT_EQ(clear.roll_class, RollClass::Clockwise);
-    EXPECT_NEAR(clear.strength, flow.psi_max(grid), 5.0 * clear.strength_error);
-  }
+  const RollAnalysis r = analyse(grid, double_roll(-kA, -kA), kBlocks, kSigma, rng);
+  EXPECT_EQ(r.inner.verdict, WallVerdict::Free);
+  EXPECT_EQ(r.outer.verdict, WallVerdict::Free);
+  EXPECT_EQ(r.roll_class, RollClass::Unclear);
+  EXPECT_EQ(r.strength, 0.0);
+  EXPECT_TRUE(std::isnan(r.order));    // no down-flux at either wall
+  EXPECT_EQ(count_kind(r, CellKind::Cell), 2);
 }
 
-TEST(Rolls, NeedsBlockErrors)
+TEST(Rolls, NoiseOnlyIsUnclear)
 {
-  // A strong roll from a single field (errors 0) cannot be judged.
-  const CylindricalGrid grid = make_grid();
-  const std::vector<double> jz = single_roll(100.0).jz(grid);
-  const RollClassification c = classify_rolls(grid, stream_function(grid, jz), jz);
-  EXPECT_EQ(c.roll_class, RollClass::Unclear);
-  EXPECT_FALSE(c.positive.significant);
-  EXPECT_GT(c.positive.psi, 90.0);
-  EXPECT_EQ(c.strength, 0.0);
-  // The up-flow radius is still reported.
-  EXPECT_DOUBLE_EQ(c.upflow_radius, grid.r_centre(0));
-}
-
-TEST(Rolls, SingleRadialBinIsUnclear)
-{
-  // nr = 1 has no interior edge.
-  const CylindricalGrid grid = make_grid(1, 20);
-  std::mt19937_64 rng(6);
-  const auto b = noisy_blocks(std::vector<double>(grid.nbins(), 50.0), kBlocks, kSigma, rng);
-  const RollClassification c = classify_blocks(grid, b);
-  EXPECT_EQ(c.roll_class, RollClass::Unclear);
-  EXPECT_DOUBLE_EQ(c.upflow_radius, grid.r_centre(0));
-}
-
-TEST(Rolls, NoiseOnlyFalsePositiveRate)
-{
-  // Pure noise over many seeds. At the default significance of 5 false
-  // classifications must be rare; at 2 they must be common (the test would
-  // notice a classifier that never fires).
+  // Pure noise over many seeds: a class other than unclear needs half the
+  // bulk rows of a wall reliably down and more than half of the other's
+  // reliably not down, or both walls down: never seen.
   const CylindricalGrid grid = make_grid();
   const std::vector<double> zero(grid.nbins(), 0.0);
   const int trials = 4000;
-  int false_at_5 = 0, false_at_3 = 0, false_at_2 = 0;
+  int called = 0, listed = 0;
   std::mt19937_64 rng(20240601);
   for (int t = 0; t < trials; ++t) {
-    const auto b = noisy_blocks(zero, kBlocks, kSigma, rng);
-    const StreamFunction sf = stream_function(grid, b);
-    const std::vector<double> mean = block_mean(b);
-    if (classify_rolls(grid, sf, mean, 5.0).roll_class != RollClass::Unclear) ++false_at_5;
-    if (classify_rolls(grid, sf, mean, 3.0).roll_class != RollClass::Unclear) ++false_at_3;
-    if (classify_rolls(grid, sf, mean, 2.0).roll_class != RollClass::Unclear) ++false_at_2;
+    const RollAnalysis r =
+        analyse_rolls(grid, input_of(grid, noisy_blocks(zero, kBlocks, kSigma, rng)));
+    if (r.roll_class != RollClass::Unclear) ++called;
+    listed += static_cast<int>(r.cells.size());
   }
-  RecordProperty("false_positives_at_5", false_at_5);
-  RecordProperty("false_positives_at_3", false_at_3);
-  RecordProperty("false_positives_at_2", false_at_2);
-  std::printf("noise only, %d trials: not unclear %d at 5 sigma, %d at 3, %d at 2\n", trials,
-              false_at_5, false_at_3, false_at_2);
-  // The extremum of psi is typically ~3 of its errors, and psi / error is a
-  // Student t on 29 degrees of freedom, whose tail at 5 is ~40 times the
-  // Gaussian one. Measured on this grid with 240000 seeds: 0.146% +- 0.008%
-  // (0.48% with 20 blocks, 0.06% with 50). Allow 0.5%: 20 in 4000 (the
-  // expected count is 6, Poisson P(>= 20) ~ 1e-5).
-  EXPECT_LE(false_at_5, trials / 200);
-  EXPECT_GT(false_at_2, trials / 5);
+  RecordProperty("noise_only_called", called);
+  RecordProperty("noise_only_listed_cells", listed);
+  std::printf("noise only, %d fields: %d classified, %d cells listed (cell_significance 5)\n",
+              trials, called, listed);
+  // Expected 0; allow 1 in 1000.
+  EXPECT_LE(called, trials / 1000);
+  // A cell is listed beyond 5 errors: noise makes few.
+  EXPECT_LE(listed, trials / 20);
 }
+
+TEST(Rolls, WeakRollIsUnclearNotWrong)
+{
+  // A roll of amplitude 3 with errors ~2: too weak to decide. It must come
+  // out unclear or clockwise, never another class; with ten times less noise
+  // it is always clockwise.
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(6);
+  int wrong = 0, clockwise = 0;
+  const int trials = 1000;
+  for (int t = 0; t < trials; ++t) {
+    const RollAnalysis r = analyse(grid, single_roll(3.0), kBlocks, kSigma, rng);
+    if (r.roll_class == RollClass::Clockwise)
+      ++clockwise;
+    else if (r.roll_class != RollClass::Unclear)
+      ++wrong;
+  }
+  std::printf("weak roll (psi / error ~ 1.5), %d fields: %d clockwise, %d wrong\n", trials,
+              clockwise, wrong);
+  EXPECT_EQ(wrong, 0);
+  for (int t = 0; t < 100; ++t)
+    EXPECT_EQ(analyse(grid, single_roll(3.0), kBlocks, 0.02 * kSigma, rng).roll_class,
+              RollClass::Clockwise);
+}
+
+TEST(Rolls, WeakRowsDecideTogether)
+{
+  // A weak roll whose rows are each only about 2 errors above the flux
+  // threshold: too noisy to decide one by one at 3 errors, but all of them
+  // together, resampled block by block, carry the verdict. Measured over
+  // seeds: the fields classified, and those in which half the rows would be
+  // 3 errors clear one by one.
+  const CylindricalGrid grid = make_grid();
+  const std::vector<double> jz = jz_of(grid, single_roll(12.0));
+  std::mt19937_64 rng(16);
+  const int trials = 200;
+  int classified = 0, wrong = 0, rows_clear = 0;
+  for (int t = 0; t < trials; ++t) {
+    const RollAnalysis r = analyse_rolls(grid, input_of(grid, noisy_blocks(jz, kBlocks, kSigma, rng)));
+    if (r.roll_class == RollClass::Clockwise) ++classified;
+    else if (r.roll_class != RollClass::Unclear) ++wrong;
+    int clear = 0;
+    for (int iz = 0; iz < grid.nz(); ++iz)
+      if (std::isfinite(r.outer.flux[iz]) &&
+          r.outer.flux[iz] - r.flux_threshold > 3.0 * r.outer.flux_error[iz])
+        ++clear;
+    if (2 * clear >= r.outer.rows) ++rows_clear;
+  }
+  std::printf("weak roll, rows ~2 errors above the threshold, %d fields: %d clockwise, %d "
+              "wrong; half the rows clear one by one in %d\n",
+              trials, classified, wrong, rows_clear);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(classified, trials * 9 / 10);
+  EXPECT_LE(rows_clear, trials / 2);
+}
+
+// ---------------------------------------------------------------------------
+// Corner eddies
+
+TEST(Rolls, CornerEddiesKeepASingleRoll)
+{
+  // Each single roll with a counter-rotating eddy in each of the four
+  // corners stays single; the eddy is listed (as an eddy at the base
+  // corners: it touches the base and a wall and reaches a quarter of the
+  // bulk rows), its cell of the right sense. Measured over seeds: the rate
+  // of another class.
+  const CylindricalGrid grid = make_grid();
+  const int trials = 200;
+  for (double a : {kA, -kA})
+    for (Corner corner : kCorners) {
+      const Psi flow = sum(single_roll(a), corner_cell(corner, a > 0 ? -kEddy : kEddy));
+      const std::vector<double> jz = jz_of(grid, flow);
+      std::mt19937_64 rng(100 + static_cast<int>(corner) + (a > 0 ? 0 : 10));
+      int other = 0, eddy_listed = 0;
+      for (int t = 0; t < trials; ++t) {
+        const RollAnalysis r =
+            analyse_rolls(grid, input_of(grid, noisy_blocks(jz, kBlocks, kSigma, rng)));
+        if (r.roll_class != (a > 0 ? RollClass::Clockwise : RollClass::Counterclockwise)) ++other;
+        const bool base = corner == Corner::InnerBase || corner == Corner::OuterBase;
+        for (const RollCell &c : r.cells)
+          if (c.sign == (a > 0 ? -1 : 1) && c.kind == (base ? CellKind::Eddy : CellKind::Cell))
+            ++eddy_listed;
+      }
+      std::printf("%s roll + %s eddy: %d of %d fields not single, eddy listed in %d\n",
+                  a > 0 ? "clockwise" : "counterclockwise", corner_name(corner), other, trials,
+                  eddy_listed);
+      EXPECT_EQ(other, 0) << corner_name(corner);
+      EXPECT_GE(eddy_listed, trials * 9 / 10) << corner_name(corner);
+    }
+}
+
+TEST(Rolls, CornerEddyConvergesWithAveraging)
+{
+  // The class must not drift as the data improve: the same clockwise roll
+  // with an inner-base eddy at 4 to 256 times the averaging (blocks) is
+  // clockwise or, with the least data, unclear; never double.
+  const CylindricalGrid grid = make_grid();
+  const std::vector<double> jz =
+      jz_of(grid, sum(single_roll(kA), corner_cell(Corner::InnerBase, -kEddy)));
+  std::mt19937_64 rng(7);
+  for (int blocks : {8, 32, 128, 512, 2048}) {
+    const RollAnalysis r =
+        analyse_rolls(grid, input_of(grid, noisy_blocks(jz, blocks, 4.0 * kSigma, rng)));
+    EXPECT_TRUE(r.roll_class == RollClass::Clockwise ||
+                (blocks <= 8 && r.roll_class == RollClass::Unclear))
+        << blocks << " blocks: " << roll_class_name(r.roll_class);
+    if (blocks >= 128) {
+      EXPECT_EQ(count_kind(r, CellKind::Eddy), 1) << blocks;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Both walls alike
+
+TEST(Rolls, MirroredFlowsGiveMirroredAnswers)
+{
+  // The inner and the outer wall are treated alike: the analysis of the
+  // mirrored blocks (each block's psi mirrored edge for edge, so the noise is
+  // mirrored too) is the mirror of the analysis, to round-off.
+  const CylindricalGrid grid = make_grid();
+  std::vector<std::pair<std::string, Psi>> flows = {{"clockwise", single_roll(kA)},
+                                                    {"double", double_roll(0.3 * kA, kA)},
+                                                    {"noise", [](double, double) { return 0.0; }}};
+  for (Corner corner : kCorners)
+    flows.push_back({std::string("clockwise + ") + corner_name(corner),
+                     sum(single_roll(kA), corner_cell(corner, -kEddy))});
+  std::mt19937_64 rng(8);
+  for (const auto &[name, flow] : flows) {
+    const Blocks b = noisy_blocks(jz_of(grid, flow), kBlocks, kSigma, rng);
+    const RollInput in = input_of(grid, b), mirror = input_of(grid, mirror_blocks(grid, b));
+    const RollAnalysis r = analyse_rolls(grid, in), m = analyse_rolls(grid, mirror);
+    SCOPED_TRACE(name);
+    EXPECT_EQ(m.roll_class, mirror_class(r.roll_class));
+    EXPECT_EQ(m.inner.verdict, r.outer.verdict);
+    EXPECT_EQ(m.outer.verdict, r.inner.verdict);
+    EXPECT_EQ(m.inner.down, r.outer.down);
+    EXPECT_EQ(m.inner.up, r.outer.up);
+    const double tol = 1e-9 * kA;
+    EXPECT_NEAR(m.inner.mean_flux, r.outer.mean_flux, tol);
+    EXPECT_NEAR(m.outer.mean_flux, r.inner.mean_flux, tol);
+    if (std::isfinite(r.order)) {
+      EXPECT_NEAR(m.order, 1.0 - r.order, 1e-9);
+      EXPECT_NEAR(m.order_error, r.order_error, 1e-9);
+    }
+    EXPECT_NEAR(std::fabs(m.strength), std::fabs(r.strength), tol);
+    ASSERT_EQ(m.cells.size(), r.cells.size());
+    for (std::size_t k = 0; k < r.cells.size(); ++k) {
+      EXPECT_EQ(m.cells[k].sign, -r.cells[k].sign);
+      EXPECT_EQ(m.cells[k].kind, r.cells[k].kind);
+      EXPECT_NEAR(m.cells[k].r, kRi + kRo - r.cells[k].r, 1e-9);
+      EXPECT_EQ(m.cells[k].touches_inner, r.cells[k].touches_outer);
+      EXPECT_EQ(m.cells[k].edges, r.cells[k].edges);
+    }
+  }
+}
+
+TEST(Rolls, MirroredCornerEddiesBothStaySingle)
+{
+  // The two base corners, eddy for eddy (the old classifier called the one
+  // "unclear", the other "double"): a clockwise roll with an outer-corner
+  // eddy and one with an inner-corner eddy are both clockwise, and their
+  // mirrors both counterclockwise.
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(11);
+  for (Corner corner : {Corner::InnerBase, Corner::OuterBase}) {
+    const Psi cw = sum(single_roll(kA), corner_cell(corner, -kEddy));
+    EXPECT_EQ(analyse(grid, cw, kBlocks, kSigma, rng).roll_class, RollClass::Clockwise)
+        << corner_name(corner);
+    EXPECT_EQ(analyse(grid, mirrored(cw), kBlocks, kSigma, rng).roll_class,
+              RollClass::Counterclockwise)
+        << corner_name(corner);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The rows and bins that take part
 
 TEST(Rolls, UnreliableBinsNeitherMakeNorHideACell)
 {
-  // A clear clockwise roll plus, in three bins of the top row near the inner
+  // A clear clockwise roll plus, in three bins of a bulk row near the inner
   // wall, a strong steady down- and up-flow such as a handful of grains can
   // leave in sparse bins (constant over the blocks, so its block error is
-  // small). Seen everywhere it makes a significant negative cell nearer the
-  // inner wall than the positive one: a false double roll. With those bins
-  // marked unusable (fix annulus/ave passes the bins' reliability) the roll
-  // is clockwise again, with the strength of the roll alone.
+  // small). Seen, it makes a counterclockwise cell there; with those bins
+  // marked unreliable no cell is listed there and the class is unchanged.
   const CylindricalGrid grid = make_grid();
-  const SeparableFlow flow = single_roll(100.0);
-  std::vector<double> jz = flow.jz(grid);
-  const int top = grid.nz() - 1;
-  std::vector<bool> usable(grid.nbins(), true);
-  const double r3 = grid.r_centre(3), r5 = grid.r_centre(5);
-  jz[grid.bin(3, top)] -= 400.0;
-  jz[grid.bin(5, top)] += 400.0 * r3 / r5;    // the same flux back up
-  for (int ir = 3; ir <= 5; ++ir) usable[grid.bin(ir, top)] = false;
+  std::vector<double> jz = jz_of(grid, single_roll(kA));
+  const int row = 12;
+  jz[grid.bin(5, row)] -= 400.0;
+  jz[grid.bin(7, row)] += 400.0 *
+                          (grid.r_edge(6) * grid.r_edge(6) - grid.r_edge(5) * grid.r_edge(5)) /
+                          (grid.r_edge(8) * grid.r_edge(8) - grid.r_edge(7) * grid.r_edge(7));
   std::mt19937_64 rng(31);
-  const auto blocks = noisy_blocks(jz, kBlocks, 0.1 * kSigma, rng);
-  const StreamFunction sf = stream_function(grid, blocks);
-  const std::vector<double> mean = block_mean(blocks);
-  const RollClassification all = classify_rolls(grid, sf, mean);
-  EXPECT_EQ(all.roll_class, RollClass::Double);
-  EXPECT_DOUBLE_EQ(all.negative.z, grid.z_centre(top));
-  const RollClassification masked = classify_rolls(grid, sf, mean, 5.0, usable);
+  RollInput in = input_of(grid, noisy_blocks(jz, kBlocks, 0.1 * kSigma, rng));
+  auto spurious = [&](const RollAnalysis &r) {
+    return std::count_if(r.cells.begin(), r.cells.end(), [&](const RollCell &c) {
+      return c.sign < 0 && std::fabs(c.z - grid.z_centre(row)) < 1e-9;
+    });
+  };
+  const RollAnalysis seen = analyse_rolls(grid, in);
+  EXPECT_EQ(spurious(seen), 1);
+  for (int ir = 5; ir <= 7; ++ir) {
+    in.reliable[grid.bin(ir, row)] = false;
+    in.count[grid.bin(ir, row)] = 0.3;
+  }
+  const RollAnalysis masked = analyse_rolls(grid, in);
+  EXPECT_EQ(spurious(masked), 0);
   EXPECT_EQ(masked.roll_class, RollClass::Clockwise);
-  EXPECT_NEAR(masked.strength, flow.psi_max(grid), 5.0 * masked.strength_error);
-  EXPECT_THROW(classify_rolls(grid, sf, mean, 5.0, std::vector<bool>(3, true)),
-               std::invalid_argument);
+}
+
+TEST(Rolls, EmptyBinsAtTheWallsAreUsable)
+{
+  // Centre counting leaves the strip of half a diameter at each wall empty
+  // (count 0, unreliable): its flux is exactly 0 in every block, so the wall
+  // bands still count. The roll stays classified.
+  const CylindricalGrid grid = make_grid();
+  std::vector<double> jz = jz_of(grid, single_roll(kA));
+  std::mt19937_64 rng(12);
+  Blocks b = noisy_blocks(jz, kBlocks, kSigma, rng);
+  const int nr = grid.nr();
+  for (auto &block : b.jz)
+    for (int iz = 0; iz < grid.nz(); ++iz)
+      block[grid.bin(0, iz)] = block[grid.bin(nr - 1, iz)] = 0.0;
+  RollInput in = input_of(grid, b);
+  for (int iz = 0; iz < grid.nz(); ++iz)
+    for (int ir : {0, nr - 1}) {
+      in.reliable[grid.bin(ir, iz)] = false;
+      in.count[grid.bin(ir, iz)] = 0.0;
+    }
+  const RollAnalysis r = analyse_rolls(grid, in);
+  EXPECT_EQ(r.roll_class, RollClass::Clockwise);
+  EXPECT_EQ(r.inner.rows, r.bulk_rows);
+  EXPECT_EQ(r.outer.rows, r.bulk_rows);
+  // A sparse (not empty) wall strip is not usable: the wall has no rows.
+  for (int iz = 0; iz < grid.nz(); ++iz) in.count[grid.bin(0, iz)] = 0.5;
+  const RollAnalysis sparse = analyse_rolls(grid, in);
+  EXPECT_EQ(sparse.inner.rows, 0);
+  EXPECT_EQ(sparse.inner.verdict, WallVerdict::Undecided);
+  EXPECT_EQ(sparse.roll_class, RollClass::Unclear);
 }
 
 TEST(Rolls, RowsOfTheBaseStrokeDoNotCount)
 {
-  // analyse_fields() leaves out of the classification the rows whose centre
-  // lies below FieldFileSettings::roll_z_min (the base's stroke): a clear
-  // clockwise roll in the bulk plus a strong counter-rotating eddy near the
-  // inner wall confined to the two bottom rows reads as double with every
-  // row, clockwise
-  // without the bottom ones. Block samples of a steady field with noise are
-  // fed to the accumulator as j_z = sum w v_z / (samples V_bin) by one grain
-  // per bin of weight 1 and the wanted v_z.
+  // A strong counter-rotating eddy confined to the two bottom rows at the
+  // inner wall of a clockwise roll. With z_min above them (the base's
+  // stroke) it is not seen: no cell reaches below z_min, and the inner wall
+  // has no down rows.
   const CylindricalGrid grid = make_grid();
-  std::vector<double> jz = single_roll(100.0).jz(grid);
-  for (int iz = 0; iz < 2; ++iz) {
-    jz[grid.bin(2, iz)] -= 300.0;
-    jz[grid.bin(4, iz)] += 300.0 * grid.r_centre(2) / grid.r_centre(4);
-  }
-  annulus::FieldAccumulator acc(grid, false, 1);
+  const Psi flow = sum(single_roll(kA), corner_cell(Corner::InnerBase, -3.0 * kA, 3.0, 1.0));
   std::mt19937_64 rng(77);
-  std::normal_distribution<double> noise(0.0, 0.1);
-  for (int block = 0; block < 30; ++block) {
+  const Blocks b = noisy_blocks(jz_of(grid, flow), kBlocks, 0.1 * kSigma, rng);
+  const RollAnalysis all = analyse_rolls(grid, input_of(grid, b));
+  EXPECT_GT(all.inner.down, 0);
+  const RollAnalysis bulk = analyse_rolls(grid, input_of(grid, b, grid.z_edge(2)));
+  EXPECT_EQ(bulk.roll_class, RollClass::Clockwise);
+  EXPECT_EQ(bulk.inner.down, 0);
+  EXPECT_DOUBLE_EQ(bulk.bulk_z_lo, grid.z_centre(2));
+  EXPECT_EQ(bulk.bulk_rows, 16);
+  for (const RollCell &c : bulk.cells) EXPECT_GE(c.z_min, grid.z_centre(2));
+}
+
+TEST(Rolls, BulkTopFollowsTheGrains)
+{
+  // Grains in the lower half only, evenly: 90% of them lie below 0.45 H.
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(13);
+  RollInput in = input_of(grid, noisy_blocks(jz_of(grid, single_roll(kA)), kBlocks, kSigma, rng));
+  for (int iz = 0; iz < grid.nz(); ++iz)
+    for (int ir = 0; ir < grid.nr(); ++ir) in.count[grid.bin(ir, iz)] = iz < 10 ? 5.0 : 0.0;
+  const RollAnalysis r = analyse_rolls(grid, in);
+  EXPECT_NEAR(r.bulk_z_top, 0.45 * kH, 1e-12);
+  EXPECT_EQ(r.bulk_rows, 9);    // centres 0.25 to 4.25
+  RollCriterion all;
+  all.bulk_fraction = 1.0;
+  EXPECT_NEAR(analyse_rolls(grid, in, all).bulk_z_top, 0.5 * kH, 1e-12);
+}
+
+TEST(Rolls, BlockSeries)
+{
+  // One row per complete block; the block psi follows the window's extremes,
+  // and the blocks average to the window.
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(14);
+  const Blocks b = noisy_blocks(jz_of(grid, single_roll(kA)), kBlocks, kSigma, rng);
+  const RollAnalysis r = analyse_rolls(grid, input_of(grid, b));
+  ASSERT_EQ(r.blocks.size(), static_cast<std::size_t>(kBlocks));
+  double mean_psi = 0.0, mean_outer = 0.0;
+  for (const auto &row : r.blocks) {
+    mean_psi += row.psi_positive / kBlocks;
+    mean_outer += row.outer_flux / kBlocks;
+    EXPECT_TRUE(std::isfinite(row.order));
+  }
+  EXPECT_NEAR(mean_psi, r.positive.psi, 1e-9 * kA);
+  EXPECT_NEAR(mean_outer, r.outer.mean_flux, 1e-9 * kA);
+  // Independent blocks: the lag-1 autocorrelation of 30 is N(-1/30, ~1/30)
+  // roughly; |r1| < 0.6 (3.3 sd).
+  EXPECT_LT(std::fabs(r.autocorrelation[0]), 0.6);
+}
+
+// ---------------------------------------------------------------------------
+// Written files, read back
+
+namespace {
+
+// An accumulator fed a steady flow with noise, block by block, through
+// grains: one grain per bin of weight 1... 20 of them, with the v_z that
+// gives the wanted j_z = sum w v_z / (samples V_bin).
+annulus::FieldAccumulator accumulate(const CylindricalGrid &grid, const std::vector<double> &jz,
+                                     int blocks, double sigma, std::mt19937_64 &rng)
+{
+  annulus::FieldAccumulator acc(grid, false, 1);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (int block = 0; block < blocks; ++block) {
     annulus::SampleSums sums = acc.empty_sums();
     for (int b = 0; b < grid.nbins(); ++b) {
       const int ir = b % grid.nr(), iz = b / grid.nr();
       const double v = (jz[b] + noise(rng)) * grid.bin_volume(b);
-      // 20 grains of weight 1 per bin and sample: reliable bins
       for (int k = 0; k < 20; ++k) {
         annulus::Grain g{grid.r_centre(ir), 0.0, grid.z_centre(iz), 0.0, 0.0, v / 20.0, 1.0, 0.0};
         acc.add_grain(g, sums);
@@ -650,11 +961,82 @@ TEST(Rolls, RowsOfTheBaseStrokeDoNotCount)
     }
     acc.commit_sample(sums);
   }
-  annulus::FieldFileSettings settings;
-  const auto every_row = annulus::analyse_fields(acc, settings, {});
-  EXPECT_EQ(every_row.rolls.roll_class, RollClass::Double);
-  settings.roll_z_min = grid.z_edge(2);
-  const auto bulk = annulus::analyse_fields(acc, settings, {});
-  EXPECT_EQ(bulk.rolls.roll_class, RollClass::Clockwise);
-  EXPECT_GE(bulk.rolls.negative.z, grid.z_edge(2));
+  return acc;
+}
+
+std::string temporary_directory(const char *name)
+{
+  const auto dir = std::filesystem::temp_directory_path() / (std::string("annulus-rolls-") + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+}    // namespace
+
+TEST(FieldFiles, ReadBackGivesTheSameAnalysis)
+{
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(15);
+  const annulus::FieldAccumulator acc =
+      accumulate(grid, jz_of(grid, sum(single_roll(kA), corner_cell(Corner::OuterBase, -kEddy))),
+                 40, kSigma, rng);
+  annulus::FieldFileSettings s;
+  s.source = "test";
+  s.diameter = 1.0;
+  s.roll_z_min = 0.6;
+  s.block_duration = 0.5;
+  s.criterion.wall_band = 1.5;
+  const annulus::FieldAnalysis a = annulus::analyse_fields(acc, s, {});
+  const std::string path = temporary_directory("read-back") + "/fields.txt";
+  annulus::write_field_files(path, acc, a, s);
+
+  const annulus::FieldWindow w = annulus::read_field_window(path);
+  EXPECT_EQ(w.blocks_in_file, 40);
+  EXPECT_EQ(w.first_block, 1);
+  EXPECT_EQ(w.last_block, 40);
+  EXPECT_DOUBLE_EQ(w.criterion.wall_band, 1.5);
+  EXPECT_EQ(w.source, "test");
+  const RollAnalysis again = analyse_rolls(w.grid, w.input, w.criterion);
+  EXPECT_EQ(again.roll_class, a.rolls.roll_class);
+  EXPECT_EQ(again.roll_class, RollClass::Clockwise);
+  // The window is written with 8 digits, the blocks' j_z with 4 (their own
+  // noise is far larger): the errors agree to about 1e-4.
+  EXPECT_NEAR(again.strength, a.rolls.strength, 1e-6 * kA);
+  EXPECT_NEAR(again.strength_error, a.rolls.strength_error, 1e-3 * a.rolls.strength_error);
+  EXPECT_NEAR(again.order, a.rolls.order, 1e-5);
+  EXPECT_EQ(again.cells.size(), a.rolls.cells.size());
+  EXPECT_EQ(again.inner.down, a.rolls.inner.down);
+  EXPECT_EQ(again.outer.up, a.rolls.outer.up);
+
+  // Blocks 1 to 10 alone: the analysis of an accumulator of those blocks.
+  std::mt19937_64 same(15);
+  const annulus::FieldAccumulator first_ten =
+      accumulate(grid, jz_of(grid, sum(single_roll(kA), corner_cell(Corner::OuterBase, -kEddy))),
+                 10, kSigma, same);
+  const annulus::FieldAnalysis b = annulus::analyse_fields(first_ten, s, {});
+  const annulus::FieldWindow part = annulus::read_field_window(path, 1, 10);
+  const RollAnalysis p = analyse_rolls(part.grid, part.input, part.criterion);
+  EXPECT_EQ(p.roll_class, b.rolls.roll_class);
+  EXPECT_NEAR(p.strength, b.rolls.strength, 1e-4 * kA);
+  EXPECT_NEAR(p.order, b.rolls.order, 1e-4);
+  EXPECT_EQ(p.blocks.size(), 10u);
+
+  // Bad windows and files.
+  EXPECT_THROW(annulus::read_field_window(path, 0, 5), std::runtime_error);
+  EXPECT_THROW(annulus::read_field_window(path, 5, 41), std::runtime_error);
+  EXPECT_THROW(annulus::read_field_window(path + ".missing"), std::runtime_error);
+  {
+    std::ofstream old(path + ".old");
+    old << "# USER-ANNULUS fields, format 1: (r, z) bins\n";
+  }
+  try {
+    annulus::read_field_window(path + ".old");
+    FAIL() << "a format-1 file was read";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find("format 1 is not supported"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path + ".blocks");
+  EXPECT_THROW(annulus::read_field_window(path), std::runtime_error);
 }

@@ -22,8 +22,9 @@ writes the final positions with write_dump. Checks:
 * monolayer: with equal wall restitution the outer wall, 4.1 times larger
   (R_o/R_i), dissipates more than the inner one: the ratio lies in [2, 8];
 * showcase: the engine scene of the same showcase (run short) writes the
-  same grid, and tools/annulus-plot --compare draws the side-by-side
-  figures of the two;
+  same grid, tools/annulus-plot --compare draws the side-by-side figures of
+  the two, and tools/annulus-plot draws the engine's flow, walls and roll
+  series figures;
 * inner-wall-material: the restitutions come from the potentials/ files
   (0.62 acetal, 0.79 aluminium) into the field file's '# walls:' line, with
   the Eq. 5 value 1 - (R_i/R_o)(1 - e_iw); from the same initial cloud, the
@@ -261,6 +262,15 @@ def showcase(check, build, out):
     expected = [f"compare-{k}.png" for k in ("profiles", "band", "maps", "flow")]
     missing = [k for k in expected if not os.path.getsize(os.path.join(figures, k)) > 0]
     check(not missing, f"side-by-side figures {', '.join(expected)} written")
+    # The engine's own figures, with those of the walls' down-flux (FILE.z)
+    # and of the roll series (FILE.rolls).
+    run([sys.executable, os.path.join(REPO, "tools", "annulus-plot"),
+         os.path.join(engine, "fields.txt"), "--out", figures, "--prefix", "hard"], out,
+        "plot-hard.out")
+    expected = [f"hard-{k}.png" for k in ("flow", "walls", "rolls")]
+    written = [k for k in expected if os.path.isfile(os.path.join(figures, k)) and
+               os.path.getsize(os.path.join(figures, k)) > 0]
+    check(written == expected, f"the engine's figures {', '.join(expected)} written")
 
 
 def potential_value(file, name):

@@ -8,19 +8,30 @@ points at once.
    children must die with it (no orphan keeps writing), and a torn
    result.json planted in an unfinished point must not count as done.
 2. The same command resumes: the done point is skipped, untouched, the rest
-   run; the table lists the four points as their result.json files say, with
-   '# missing: none', and the PNG exists.
-3. Physics with measured margins, at this length (seeds 1-5, 14 Dec 2026):
-   e_iw 0.2 / e_ow 1.0, far above the equal-dissipation line of Eq. 5 (the
-   inner wall dissipates more), is counterclockwise (down-flow at the inner
-   wall), strength -2.05 to -2.33 with |strength| / error 19-25; e_iw 1.0 /
-   e_ow 0.6, far below it (the outer wall dissipates more), is clockwise,
-   strength 2.42 to 2.65 with 18-31 errors. The classifier needs 5 errors,
-   so either class would fail only if the roll lost three quarters of its
-   strength; the spread of the strength over the seeds (sd 0.11 and 0.10)
-   matches the block errors (0.08-0.14). A mix-up of the two walls'
-   restitutions, or of the sign convention of the classes, fails it.
-4. Bad options fail with a message and a non-zero exit, and a sweep of other
+   run; the table lists the four points as their result.json files say
+   (class, strength, order, wall verdicts), with '# missing: none', and the
+   PNG exists.
+3. Physics with measured margins, at this length (seeds 1-5, 16 Dec 2026,
+   the down-flux classifier of field-file format 2): e_iw 0.2 / e_ow 1.0,
+   far above the equal-dissipation line of Eq. 5 (the inner wall dissipates
+   more), is counterclockwise (down-flow at the inner wall): the inner wall
+   carries down-flow on 13 of 13 bulk rows, mean down-flux 0.74 to 0.90
+   (18 to 27 errors), the outer wall is free (0 of 13 rows down,
+   mean -0.58 to -0.70), order parameter 1 (strength -2.05 to -2.32);
+   e_iw 1.0 / e_ow 0.6, far below it (the outer wall dissipates more), is
+   clockwise: the outer wall carries (12 of 12 rows, 1.19 to 1.37, 19 to 25
+   errors), the inner wall is free (0 of 12 down, -0.40 to -0.53),
+   order 0 (strength 2.40 to 2.65). A wall verdict needs half the bulk rows
+   down in all but 0.13% of the resamples of the blocks, so either class
+   would fail only if the carrying wall's down-flow lost most of its
+   strength over half the bed's height. A mix-up
+   of the two walls' restitutions, or of the sign convention of the classes
+   or of the order parameter, fails it.
+4. --reanalyse (annulus-rolls on the points' field files) runs no point and
+   changes no result.json: with each file's own criterion it gives the
+   table the sweep wrote; with --name and --wall-band 3 it writes a second
+   table beside it and keeps the two clear classes.
+5. Bad options fail with a message and a non-zero exit, and a sweep of other
    settings into the same directory is refused.
 
     test_phase_map.py TOOL BUILD_DIR SCENE WORK_DIR
@@ -37,7 +48,10 @@ SHORT = ["--set", "run.equilibration={periods: 50}", "--set", "run.averaging={pe
          "--set", "binning.block=50"]
 GRID = ["--inner", "0.2,1.0", "--outer", "0.6,1.0", "-j", "2"]
 POINTS = {(0.2, 0.6), (0.2, 1.0), (1.0, 0.6), (1.0, 1.0)}
-EXPECTED = {(0.2, 1.0): "counterclockwise", (1.0, 0.6): "clockwise"}
+# The class of the two clear points, the wall that carries the down-flow and
+# the order parameter's side of 1/2.
+EXPECTED = {(0.2, 1.0): ("counterclockwise", "inner_wall", "outer_wall", 1.0),
+            (1.0, 0.6): ("clockwise", "outer_wall", "inner_wall", 0.0)}
 
 failures = []
 
@@ -152,12 +166,16 @@ def main():
           f"table columns {header}")
     check(missing == "none", f"table '# missing: {missing}'")
     check(len(rows) == 4, f"table has {len(rows)} rows")
+    close = lambda text, value: abs(float(text) - value) <= 1e-3 * abs(value) + 1e-12
     for row in rows:
         key = (float(row["e_iw"]), float(row["e_ow"]))
         r = after.get(key, ({}, 0))[0]
         check(row["class"] == r.get("class") and
-              abs(float(row["strength"]) - r.get("strength", 1e300)) <=
-              1e-5 * abs(r.get("strength", 0)) + 1e-12 and
+              close(row["strength"], r.get("strength", 1e300)) and
+              close(row["order"], r.get("order", 1e300)) and
+              row["inner_wall"] == r.get("inner_wall", {}).get("verdict") and
+              row["outer_wall"] == r.get("outer_wall", {}).get("verdict") and
+              int(row["cells"]) == r.get("cells") and
               int(row["samples"]) == r.get("samples") == 1500,
               f"table row {row} disagrees with result.json {r}")
     png = os.path.join(out, "phase_map.png")
@@ -166,20 +184,67 @@ def main():
               f"{png} is not a PNG of a figure")
 
     # 3. The classes of the two clear points.
-    for key, name in EXPECTED.items():
+    for key, (name, carrying, free, order) in EXPECTED.items():
         r = after[key][0]
-        margin = abs(r["strength"]) / r["error"] if r["error"] > 0 else 0.0
-        print(f"  e_iw {key[0]:g} e_ow {key[1]:g}: {r['class']}, strength {r['strength']:.4g} "
-              f"+- {r['error']:.2g} ({margin:.1f} errors)")
+        down = r[carrying]
+        margin = down["mean_down_flux"] / down["error"] if down["error"] > 0 else 0.0
+        print(f"  e_iw {key[0]:g} e_ow {key[1]:g}: {r['class']}, order {r['order']:.3g} +- "
+              f"{r['order_error']:.2g}, strength {r['strength']:.4g} +- {r['error']:.2g}; "
+              f"{carrying} {down['verdict']} ({down['down']}/{down['rows']} rows down, "
+              f"mean down-flux {down['mean_down_flux']:.3g}, {margin:.1f} errors), {free} "
+              f"{r[free]['verdict']}")
         check(r["class"] == name, f"e_iw {key[0]:g} e_ow {key[1]:g}: {r['class']}, "
               f"expected {name}")
+        check(down["verdict"] == "carries" and r[free]["verdict"] == "free",
+              f"e_iw {key[0]:g} e_ow {key[1]:g}: {carrying} {down['verdict']}, {free} "
+              f"{r[free]['verdict']}; expected carries and free")
+        check(abs(r["order"] - order) < 0.2, f"e_iw {key[0]:g} e_ow {key[1]:g}: order "
+              f"parameter {r['order']:.3g}, expected near {order:g}")
 
     # A second resume has nothing to run and rewrites the same table.
     again = subprocess.run(command, env=env, capture_output=True, text=True, timeout=60)
     check(again.returncode == 0 and "4 done before, 0 to run" in again.stdout,
           f"a complete sweep rerun: exit {again.returncode}, {again.stdout[-300:]}")
 
-    # 4. Bad options.
+    # 4. The reanalysis: no point is run or changed.
+    stamps = {key: stamp for key, (_, stamp) in results_of(out).items()}
+    same = subprocess.run([tool, "--reanalyse", "--out", out], env=env, capture_output=True,
+                          text=True, timeout=60)
+    check(same.returncode == 0 and "4 points reanalysed" in same.stdout,
+          f"--reanalyse: exit {same.returncode}, {same.stdout[-300:]} {same.stderr}")
+    _, again_rows, _ = read_table(os.path.join(out, "phase_map.txt"))
+    by_point = lambda table: {(r["e_iw"], r["e_ow"]): r for r in table}
+    before, again = by_point(rows), by_point(again_rows)
+    for key, row in before.items():
+        other = again.get(key, {})
+        # The header and annulus-rolls --json round differently (6 and 8 digits).
+        check(all(other.get(k) == row[k] for k in ("class", "inner_wall", "outer_wall", "cells",
+                                                   "eddies")) and
+              all(close(other.get(k, "inf"), float(row[k])) for k in ("strength", "order",
+                                                                       "psi_pos", "psi_neg")),
+              f"--reanalyse with each file's own criterion changed point {key}: {row} -> "
+              f"{other}")
+    with open(os.path.join(out, "phase_map.txt")) as f:
+        table = f.read()
+    wider = subprocess.run([tool, "--reanalyse", "--out", out, "--name", "wall_band_3",
+                            "--wall-band", "3"], env=env, capture_output=True, text=True,
+                           timeout=60)
+    _, wide_rows, _ = read_table(os.path.join(out, "wall_band_3.txt"))
+    classes = {(float(r["e_iw"]), float(r["e_ow"])): r["class"] for r in wide_rows}
+    check(wider.returncode == 0 and all(classes.get(k) == v[0] for k, v in EXPECTED.items())
+          and os.path.getsize(os.path.join(out, "wall_band_3.png")) > 20000,
+          f"--reanalyse --wall-band 3: exit {wider.returncode}, classes {classes}, "
+          f"{wider.stderr}")
+    with open(os.path.join(out, "wall_band_3.txt")) as f:
+        check("annulus-rolls --json --wall-band 3 (criterion: wall_band 3 " in f.read(),
+              "the reanalysed table does not name its criterion")
+    with open(os.path.join(out, "phase_map.txt")) as f:
+        check(f.read() == table, "--reanalyse --name changed phase_map.txt")
+    check({key: stamp for key, (_, stamp) in results_of(out).items()} == stamps,
+          "--reanalyse changed a point's result.json")
+    check(not processes_in(out), "--reanalyse left processes behind")
+
+    # 5. Bad options.
     bad = [
         (["--grid", "0.2,abc"], "'abc' is not a number"),
         (["--inner=-0.5"], "finite number >= 0"),
@@ -192,6 +257,9 @@ def main():
         (["--engine", "lammps", "--contact-time=-1"], "must be > 0"),
         (["--set", "restitution.inner=0.3"], "sets this key itself"),
         (["--set", "run.averaging"], "KEY=VALUE"),
+        (["--wall-band", "3"], "only with --reanalyse"),
+        (["--reanalyse"], "give no SCENE"),
+        (["--name", "a/b"], "without '/'"),
     ]
     other = os.path.join(work, "bad")
     for options, message in bad:

@@ -4,6 +4,8 @@
 // the documented header and one row per bin.
 #include "scenes.h"
 
+#include "annulus_field_file.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,18 +111,34 @@ TEST(FixAnnulusAve, WritesFilesWithHeaderAndOneRowPerBin)
   const std::vector<std::string> bins = read_lines(file);
   ASSERT_FALSE(bins.empty()) << "no file " << file;
   int rows = 0;
-  bool columns = false, rolls = false, units = false;
+  bool columns = false, rolls = false, units = false, criterion = false, walls = false;
   for (const auto &line : bins) {
     if (line.rfind("# columns: ir iz r z count eta", 0) == 0) columns = true;
     if (line.rfind("# rolls: ", 0) == 0) rolls = true;
+    if (line.rfind("# roll criterion: wall_band 2 bulk_fraction 0.9", 0) == 0) criterion = true;
+    if (line.rfind("# inner wall: ", 0) == 0) walls = true;
     if (line.rfind("# units: reduced", 0) == 0) units = true;
     if (!line.empty() && line[0] != '#') ++rows;
   }
-  EXPECT_TRUE(columns && rolls && units);
+  EXPECT_EQ(bins[0], "# USER-ANNULUS fields, format 2: (r, z) bins");
+  EXPECT_TRUE(columns && rolls && units && criterion && walls);
   EXPECT_EQ(rows, 11 * 10);    // 55 mm in 11 rings of 5 mm, 50 mm in 10 layers
-  for (const char *suffix : {".z", ".r", ".modes"})
+  for (const char *suffix : {".z", ".r", ".modes", ".rolls", ".blocks"})
     EXPECT_TRUE(std::filesystem::exists(file + suffix)) << file + suffix;
-  for (const char *suffix : {"", ".z", ".r", ".modes"}) std::filesystem::remove(file + suffix);
+  // One roll-series row per complete block, and the blocks file reads back
+  // into the analysis the fix wrote.
+  int series = 0;
+  for (const auto &line : read_lines(file + ".rolls"))
+    if (!line.empty() && line[0] != '#') ++series;
+  EXPECT_EQ(series, 20);
+  const annulus::FieldWindow window = annulus::read_field_window(file);
+  EXPECT_EQ(window.blocks_in_file, 20);
+  const annulus::RollAnalysis again =
+      annulus::analyse_rolls(window.grid, window.input, window.criterion);
+  EXPECT_EQ(static_cast<double>(again.roll_class), lmp.fix_vector("fields", 0));
+  EXPECT_NEAR(again.order, lmp.fix_vector("fields", 8), 1e-5);
+  for (const char *suffix : {"", ".z", ".r", ".modes", ".rolls", ".blocks"})
+    std::filesystem::remove(file + suffix);
 }
 
 }    // namespace
@@ -147,7 +165,9 @@ TEST(FixAnnulusAve, UsableBeforeTheFirstBlock)
   EXPECT_EQ(lmp.fix_vector("fields", 4), 5.0);    // samples
   EXPECT_EQ(lmp.fix_vector("fields", 5), 0.0);    // no complete block
   EXPECT_TRUE(std::filesystem::exists(file));
-  for (const char *suffix : {"", ".z", ".r"}) std::filesystem::remove(file + suffix);
+  EXPECT_TRUE(std::isnan(lmp.fix_vector("fields", 9)));    // no order parameter error yet
+  for (const char *suffix : {"", ".z", ".r", ".rolls", ".blocks"})
+    std::filesystem::remove(file + suffix);
 }
 
 }    // namespace

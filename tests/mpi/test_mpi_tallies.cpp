@@ -205,12 +205,13 @@ TEST(Mpi, FieldFilesMatchSerial)
       "fix fields all annulus/ave 20 bins file %s block 10 reduced yes\n"
       "run 4000\n";
   char lines[1024];
-  std::vector<double> on_two(8), on_one(8);
+  constexpr int kOutputs = 14;
+  std::vector<double> on_two(kOutputs), on_one(kOutputs);
   {
     LammpsSession parallel(LammpsSession::Ranks::World);
     std::snprintf(lines, sizeof(lines), averaging.c_str(), (stem + ".2").c_str());
     parallel.run(two_rank_layout() + bed_scene(scene, data) + lines);
-    for (int k = 0; k < 8; k++) on_two[k] = parallel.fix_vector("fields", k);
+    for (int k = 0; k < kOutputs; k++) on_two[k] = parallel.fix_vector("fields", k);
   }
   std::string mismatch;
   if (rank() == 0) {
@@ -218,9 +219,9 @@ TEST(Mpi, FieldFilesMatchSerial)
       LammpsSession serial(LammpsSession::Ranks::ThisRankOnly);
       std::snprintf(lines, sizeof(lines), averaging.c_str(), (stem + ".1").c_str());
       serial.run(bed_scene(scene, data) + lines);
-      for (int k = 0; k < 8; k++) on_one[k] = serial.fix_vector("fields", k);
+      for (int k = 0; k < kOutputs; k++) on_one[k] = serial.fix_vector("fields", k);
     }
-    for (const char *suffix : {"", ".z", ".r", ".modes"}) {
+    for (const char *suffix : {"", ".z", ".r", ".modes", ".rolls", ".blocks"}) {
       const std::string one = stem + ".1" + suffix, two = stem + ".2" + suffix;
       const std::string diff = compare_files(one, two, 1e-3);
       if (!diff.empty() && mismatch.empty()) mismatch = one + " vs " + two + ": " + diff;
@@ -229,13 +230,18 @@ TEST(Mpi, FieldFilesMatchSerial)
     }
     std::filesystem::remove(data);
   }
-  MPI_Bcast(on_one.data(), 8, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(on_one.data(), kOutputs, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   int mismatched = mismatch.empty() ? 0 : 1;
   MPI_Bcast(&mismatched, 1, MPI_INT, 0, MPI_COMM_WORLD);
   EXPECT_EQ(mismatched, 0) << mismatch;
   EXPECT_EQ(on_one[4], 200.0);    // samples: 4000 steps / 20
-  for (int k = 0; k < 8; k++)
+  for (int k = 0; k < kOutputs; k++) {
+    if (std::isnan(on_one[k])) {
+      EXPECT_TRUE(std::isnan(on_two[k])) << "output " << k;
+      continue;
+    }
     EXPECT_NEAR(on_two[k], on_one[k], 1e-9 * std::fabs(on_one[k]) + 1e-300) << "output " << k;
+  }
 }
 
 }    // namespace

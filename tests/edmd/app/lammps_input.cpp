@@ -112,8 +112,12 @@ std::string soft_sphere_input(const Scene &scene, const SoftSphereModel &model,
      << (b.overlap_weighting ? " weighting overlap" : "") << "\n"
      << "fix             fields all annulus/ave " << sample_every << " bins file " << fields_file
      << " block " << b.block << " min_weight " << number(b.min_weight) << " band "
-     << number(b.band_lo) << " " << number(b.band_hi) << " significance " << number(b.significance)
-     << " reduced " << (b.reduced ? "yes" : "no");
+     << number(b.band_lo) << " " << number(b.band_hi) << " reduced " << (b.reduced ? "yes" : "no");
+  const RollCriterion &r = scene.criterion;
+  in << " wall_band " << number(r.wall_band) << " bulk_fraction " << number(r.bulk_fraction)
+     << " height_fraction " << number(r.height_fraction) << " flux_fraction "
+     << number(r.flux_fraction) << " significance " << number(r.significance)
+     << " cell_significance " << number(r.cell_significance);
   if (b.reduced) in << " gravity " << number(c.gravity);
   in << "\n\n"
      << "compute         kinetic all ke\n"

@@ -92,6 +92,12 @@ namespace {
       throw InputError(source_.where(key_path(key), value) + ": " + key_path(key) + " " + what +
                        " (got " + describe(value) + ")");
     }
+    // Fails with a message that already names the key and its value.
+    [[noreturn]] void fail_with(const std::string &key, const std::string &message) const
+    {
+      throw InputError(source_.where(key_path(key), node(key)) + ": " +
+                       (path_.empty() ? "" : path_ + ".") + message);
+    }
     [[noreturn]] void fail_missing(const std::string &key, const std::string &why = "") const
     {
       throw InputError(source_.where(key_path(key), node_) + ": missing key " + key_path(key) +
@@ -350,7 +356,7 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   Scales scales;
   const Section top(source, scales, root, "");
   top.allow_only({"description", "grains", "domain", "gravity", "drive", "restitution", "tc",
-                  "seed", "initial", "run", "binning", "output"});
+                  "seed", "initial", "run", "binning", "rolls", "output"});
   const std::string scene_dir = std::filesystem::path(path).parent_path().string();
 
   // Grains first: sigma is the unit of the lengths given in diameters.
@@ -521,8 +527,10 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     if (r.sample_interval > r.averaging)
       run.fail("sample_interval", "must not exceed run.averaging");
   }
-  binning.allow_only({"dr", "dz", "z_hi", "weighting", "sectors", "block", "min_weight", "band",
-                      "significance", "reduced"});
+  if (binning.has("significance"))
+    binning.fail("significance", "is now a key of the rolls section (rolls.significance)");
+  binning.allow_only(
+      {"dr", "dz", "z_hi", "weighting", "sectors", "block", "min_weight", "band", "reduced"});
   BinningSettings &b = scene.binning;
   b.dr = binning.positive("dr", Kind::Plain, b.dr);
   b.dz = binning.positive("dz", Kind::Plain, b.dz);
@@ -538,13 +546,37 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   b.min_weight = binning.non_negative("min_weight", Kind::Plain, b.min_weight);
   std::tie(b.band_lo, b.band_hi) =
       binning.range("band", Kind::Length, {z_lo + 2.5 * c.diameter, z_lo + 5.0 * c.diameter});
-  b.significance = binning.positive("significance", Kind::Plain, b.significance);
   b.reduced = binning.boolean("reduced", b.reduced);
   if (b.reduced && c.gravity <= 0.0) binning.fail("reduced", "needs gravity > 0");
   const GridSpec spec = field_grid(scene);
   if (static_cast<double>(spec.nr) * spec.nz > kMaxBins)
     binning.fail("dr", "and binning.dz give " + std::to_string(spec.nr) + " x " +
                            std::to_string(spec.nz) + " bins, too many");
+
+  // The roll criterion: each key a field of RollCriterion, checked by the
+  // core (whose message names the key and its value) as it is read, so that
+  // an error is the key's just read.
+  const Section rolls = top.section("rolls");
+  RollCriterion &criterion = scene.criterion;
+  const std::pair<const char *, double *> criterion_keys[] = {
+      {"wall_band", &criterion.wall_band},
+      {"bulk_fraction", &criterion.bulk_fraction},
+      {"height_fraction", &criterion.height_fraction},
+      {"flux_fraction", &criterion.flux_fraction},
+      {"significance", &criterion.significance},
+      {"cell_significance", &criterion.cell_significance}};
+  rolls.allow_only({"wall_band", "bulk_fraction", "height_fraction", "flux_fraction",
+                    "significance", "cell_significance"});
+  for (const auto &[key, field] : criterion_keys) {
+    *field = rolls.number(key, Kind::Plain, *field);
+    const std::string invalid = criterion_error(criterion);
+    if (!invalid.empty()) rolls.fail_with(key, invalid);
+  }
+  // Wall bands that do not fit the grid: an error when asked for, else no
+  // roll analysis (the field files say why).
+  const std::string unsuitable =
+      criterion_error(criterion, CylindricalGrid(spec), scene.engine.diameter);
+  if (!unsuitable.empty() && rolls.has("wall_band")) rolls.fail_with("wall_band", unsuitable);
   return scene;
 }
 
@@ -581,7 +613,9 @@ FieldFileSettings field_file_settings(const Scene &scene)
   s.overlap_weighting = b.overlap_weighting;
   s.samples_per_block = b.block;
   s.min_weight = b.min_weight;
-  s.significance = b.significance;
+  s.criterion = scene.criterion;
+  s.window_start = scene.run.equilibration;
+  s.block_duration = b.block * scene.run.sample_interval;
   // Eq. (5) is reported only with an inner wall, as fix annulus/ave does.
   if (c.inner_radius > 0.0) {
     s.inner_restitution = c.e_inner;

@@ -58,7 +58,6 @@ struct BinningSettings {
   int block = 10;
   double min_weight = 10.0;
   double band_lo = 0.0, band_hi = 0.0;    // absolute heights (m) of the radial profiles' band
-  double significance = 5.0;
   bool reduced = false;
 };
 
@@ -77,6 +76,7 @@ struct Scene {
   InitialSettings initial;
   RunSettings run;
   BinningSettings binning;    // used when output.fields is not empty
+  RollCriterion criterion;    // of the roll analysis of the fields
   OutputSettings output;
   double grain_volume() const;
   double density() const { return engine.mass / grain_volume(); }

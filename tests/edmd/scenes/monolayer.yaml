@@ -50,7 +50,6 @@ binning:
   weighting: centre
   block: 500               # 50 periods per block, 30 blocks
   min_weight: 10
-  significance: 5
   reduced: yes
 
 output:

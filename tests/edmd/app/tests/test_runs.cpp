@@ -67,7 +67,7 @@ namespace {
 
     const auto fields = lines_of(dir + "/fields.txt");
     ASSERT_GT(fields.size(), 12u);
-    EXPECT_EQ(fields[0], "# USER-ANNULUS fields, format 1: (r, z) bins");
+    EXPECT_EQ(fields[0], "# USER-ANNULUS fields, format 2: (r, z) bins");
     EXPECT_EQ(fields[1], "# source: annulus-edmd");
     EXPECT_NE(std::find(fields.begin(), fields.end(),
                         "# samples: 100 blocks: 10 samples_per_block: 10 weighting: centre "
@@ -83,6 +83,8 @@ namespace {
     for (auto it = columns + 1; it != fields.end(); ++it) ASSERT_EQ(words(*it).size(), ncolumns);
     EXPECT_EQ(data_rows(lines_of(dir + "/fields.txt.z")), 20u);
     EXPECT_EQ(data_rows(lines_of(dir + "/fields.txt.r")), 22u);
+    EXPECT_EQ(data_rows(lines_of(dir + "/fields.txt.rolls")), 10u);     // one per block
+    EXPECT_EQ(data_rows(lines_of(dir + "/fields.txt.blocks")), 20u);    // count and j_z per block
 
     EXPECT_EQ(read_data_file(dir + "/final.data").particles.size(), 661u);
     EXPECT_EQ(read_data_file(dir + "/equilibrated.data").particles.size(), 661u);

@@ -1,0 +1,74 @@
+#!/usr/bin/python3
+"""How much the roll criterion's free parameters matter: the class of every
+field file under PATHS (files, or directories searched for fields.txt) with
+the package's default criterion, and with each parameter moved in turn; a
+Markdown table of the files whose class changes and why (the walls'
+verdicts), written to stdout. Runs build/annulus-rolls (ANNULUS_BUILD_DIR),
+no simulation.
+
+    bench/rolls/sensitivity.py PATH... > table.md
+"""
+import json
+import os
+import subprocess
+import sys
+
+# Each parameter with the values tried (the default first).
+VARIATIONS = (
+    ("wall-band", ("2", "1", "1.5", "2.5", "3")),
+    ("bulk-fraction", ("0.9", "0.8", "0.95")),
+    ("height-fraction", ("0.5", "0.4", "0.6")),
+    ("flux-fraction", ("0.2", "0.1", "0.3")),
+    ("significance", ("3", "2", "4")),
+)
+SHORT = {"clockwise": "cw", "counterclockwise": "ccw", "double": "double", "unclear": "unclear"}
+
+
+def rolls(binary, paths, options):
+    out = subprocess.run([binary, "--json", "--defaults", *options, *paths], check=True,
+                         capture_output=True, text=True).stdout
+    return {r["path"]: r for r in json.loads(out)}
+
+
+def label(path, result):
+    """A short name: the sweep and point, or the example case."""
+    parts = os.path.normpath(path).split(os.sep)
+    name = "/".join(p for p in parts[-4:-1] if p not in ("points", "run", "results"))
+    if "e_iw" in result:
+        name += f" ({result['e_iw']:g}/{result['e_ow']:g})"
+    return name
+
+
+def walls(result):
+    return "/".join(f"{w[0]} {result[w]['verdict']} {result[w]['down']}d {result[w]['up']}u"
+                    for w in ("inner", "outer"))
+
+
+def main(argv):
+    if not argv:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    binary = os.path.join(os.environ.get("ANNULUS_BUILD_DIR", os.path.join(repo, "build")),
+                          "annulus-rolls")
+    base = rolls(binary, argv, [])
+    counts = {}
+    for r in base.values():
+        counts[r["class"]] = counts.get(r["class"], 0) + 1
+    print(f"{len(base)} field files; with the defaults: "
+          + ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) + "\n")
+    print("| parameter | value | files changed | which (default class -> new; the walls at the new value) |")
+    print("|---|---|---|---|")
+    for key, values in VARIATIONS:
+        for value in values[1:]:
+            other = rolls(binary, argv, [f"--{key}", value])
+            changed = [(p, base[p], other[p]) for p in base if other[p]["class"] != base[p]["class"]]
+            which = "; ".join(f"{label(p, a)}: {SHORT[a['class']]} -> {SHORT[b['class']]} "
+                              f"({walls(b)})" for p, a, b in changed) or "none"
+            print(f"| {key.replace('-', '_')} | {value} (default {values[0]}) | "
+                  f"{len(changed)} of {len(base)} | {which} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
