@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Copies what the repository keeps of an example's run (run/ is not kept):
-# the logs, the roll tables, and the side-by-side figures redrawn at a low
-# resolution, into EXAMPLE/results/. Run after the example's run.sh:
+# the logs, the field files (FILE, .z, .r, .rolls, .blocks, .modes: the data
+# behind every result, enough to redo the roll analysis with annulus-rolls),
+# the roll tables, and the figures redrawn at a low resolution (side by side
+# where both models ran, and each run's roll series and walls), into
+# EXAMPLE/results/. Run after the example's run.sh:
 #   examples/keep-results.sh showcase inner-wall-material monolayer granular-workflow
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -14,21 +17,29 @@ for example in "$@"; do
   [ -d "$run" ] || { echo "keep-results: no $run: run $example/run.sh first" >&2; exit 1; }
   rm -rf "$keep"
   mkdir -p "$keep"
-  # Every case directory: run/ itself or run/CASE/, with a LAMMPS field file.
+  # Every case directory: run/ itself or run/CASE/ with a field file, the
+  # engine's beside LAMMPS' in CASE/edmd/.
   while IFS= read -r fields; do
     dir=$(dirname "$fields")
     case_name=$(realpath --relative-to="$run" "$dir")
     [ "$case_name" = . ] && case_name=""
-    [ "$(basename "$dir")" = edmd ] && continue
+    [ "$(basename "$dir")" = edmd ] && [ -f "$(dirname "$dir")/fields.txt" ] && continue
     target="$keep${case_name:+/$case_name}"
     mkdir -p "$target"
-    [ -f "$dir/log.lammps" ] && cp "$dir/log.lammps" "$target/"
-    [ -f "$dir/edmd/log.edmd" ] && cp "$dir/edmd/log.edmd" "$target/"
+    for log in log.lammps log.edmd; do [ -f "$dir/$log" ] && cp "$dir/$log" "$target/"; done
+    cp "$dir"/fields.txt "$dir"/fields.txt.* "$target/"
     if [ -f "$dir/edmd/fields.txt" ]; then
+      mkdir -p "$target/edmd"
+      cp "$dir/edmd/log.edmd" "$dir"/edmd/fields.txt "$dir"/edmd/fields.txt.* "$target/edmd/"
       "${plot[@]}" "$dir/fields.txt" --compare "$dir/edmd/fields.txt" --labels "$labels" \
         --out "$target" >/dev/null
-    else
+      for d in "$target" "$target/edmd"; do
+        "${plot[@]}" "$d/fields.txt" --only walls,rolls --out "$d" >/dev/null
+      done
+    elif [ -f "$dir/log.lammps" ]; then
       "${plot[@]}" "$dir/fields.txt" --out "$target" >/dev/null
+    else    # a run of the engine alone: its roll figures
+      "${plot[@]}" "$dir/fields.txt" --only flow,walls,rolls --out "$target" >/dev/null
     fi
   done < <(find "$run" -name fields.txt | sort)
   find "$run" -maxdepth 1 -name '*.md' -exec cp {} "$keep/" \;

@@ -56,3 +56,11 @@ set_tests_properties(mpi_tallies_2_ranks PROPERTIES
 
 # The reference event-driven hard-sphere engine and its tests.
 add_subdirectory(edmd)
+
+# annulus-rolls on field files of a short engine run: the file's own
+# analysis, parts of the window, directories, and its bad input.
+add_test(NAME annulus_rolls_files
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rolls/test_annulus_rolls.py
+          ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/edmd/scenes/monolayer.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/annulus-rolls-files)
+set_tests_properties(annulus_rolls_files PROPERTIES TIMEOUT 300)

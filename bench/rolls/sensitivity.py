@@ -30,18 +30,18 @@ def rolls(binary, paths, options):
     return {r["path"]: r for r in json.loads(out)}
 
 
-def label(path, result):
-    """A short name: the sweep and point, or the example case."""
-    parts = os.path.normpath(path).split(os.sep)
-    name = "/".join(p for p in parts[-4:-1] if p not in ("points", "run", "results"))
-    if "e_iw" in result:
-        name += f" ({result['e_iw']:g}/{result['e_ow']:g})"
-    return name
+def label(path):
+    """A short name: the example and its case, or the sweep and its point
+    (the path without examples/, results/, points/, run/, soft/ and the
+    file name)."""
+    parts = [p for p in os.path.normpath(os.path.relpath(path)).split(os.sep)[:-1]
+             if p not in ("examples", "results", "points", "run", "soft", "..")]
+    return "/".join(parts)
 
 
 def walls(result):
-    return "/".join(f"{w[0]} {result[w]['verdict']} {result[w]['down']}d {result[w]['up']}u"
-                    for w in ("inner", "outer"))
+    return ", ".join(f"{w} {result[w]['verdict']} {result[w]['down']}/{result[w]['rows']}"
+                     for w in ("inner", "outer"))
 
 
 def main(argv):
@@ -57,13 +57,14 @@ def main(argv):
         counts[r["class"]] = counts.get(r["class"], 0) + 1
     print(f"{len(base)} field files; with the defaults: "
           + ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) + "\n")
-    print("| parameter | value | files changed | which (default class -> new; the walls at the new value) |")
+    print("| parameter | value | files changed | which (default class -> new; the walls' "
+          "verdicts and rows down at the new value) |")
     print("|---|---|---|---|")
     for key, values in VARIATIONS:
         for value in values[1:]:
             other = rolls(binary, argv, [f"--{key}", value])
             changed = [(p, base[p], other[p]) for p in base if other[p]["class"] != base[p]["class"]]
-            which = "; ".join(f"{label(p, a)}: {SHORT[a['class']]} -> {SHORT[b['class']]} "
+            which = "; ".join(f"{label(p)}: {SHORT[a['class']]} -> {SHORT[b['class']]} "
                               f"({walls(b)})" for p, a, b in changed) or "none"
             print(f"| {key.replace('-', '_')} | {value} (default {values[0]}) | "
                   f"{len(changed)} of {len(base)} | {which} |")

@@ -27,11 +27,10 @@ cd "$here"
 "$map" "$four" --out four_layers -j "$jobs"
 [ "${1:-all}" = maps ] && exit 0
 
-# Convergence: the same grids with a fifth of the averaging (300 periods,
-# 30 blocks of 10 periods): which classes already hold.
-short=(--set 'run.averaging={periods: 300}' --set binning.block=100)
-"$map" "$one" --out one_layer_short -j "$jobs" "${short[@]}"
-"$map" "$four" --out four_layers_short -j "$jobs" "${short[@]}"
+# Convergence: the classes from the first half of each point's blocks, by
+# reanalysis of the same runs (nothing is rerun; docs/annulus_rolls.rst).
+"$map" --reanalyse --out one_layer --blocks 1:15 --name phase_map_first_half
+"$map" --reanalyse --out four_layers --blocks 1:15 --name phase_map_first_half
 # and the one-layer points near the boundary with four times the averaging
 # (6000 periods, 120 s, 30 blocks of 200 periods).
 "$map" "$one" --out one_layer_long -j "$jobs" --inner 0.4,0.6,0.8,1.0 --outer 0.8,1.0 \

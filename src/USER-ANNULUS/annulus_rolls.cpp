@@ -178,6 +178,13 @@ const char *wall_verdict_name(WallVerdict verdict)
   return "undecided";
 }
 
+const CriterionKey *criterion_key(const std::string &name)
+{
+  for (const CriterionKey &key : kCriterionKeys)
+    if (name == key.name) return &key;
+  return nullptr;
+}
+
 std::string criterion_error(const RollCriterion &c)
 {
   auto bad = [](const char *key, const char *rule, double value) {
@@ -304,7 +311,7 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
   out.bulk_z_top = z_top;
 
   // The walls' down-flux on the bulk rows, window and blocks.
-  auto reliable_bins = [&](int ir_from, int ir_to, int iz) {
+  auto usable_bins = [&](int ir_from, int ir_to, int iz) {
     for (int ir = ir_from; ir <= ir_to; ++ir)
       if (!usable[grid.bin(ir, iz)]) return false;
     return true;
@@ -325,7 +332,7 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
     f.flux_error.assign(nz, kNaN);
     f.state.assign(nz, 0);
     for (int iz : bulk) {
-      if (!reliable_bins(walls[w].ir_from, walls[w].ir_to, iz)) continue;
+      if (!usable_bins(walls[w].ir_from, walls[w].ir_to, iz)) continue;
       wall_rows[w].push_back(iz);
       f.flux[iz] = walls[w].sign * psi_at(f.band_edge, iz);
       f.flux_error[iz] = err_at(f.band_edge, iz);
@@ -442,10 +449,7 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
     if (!known(e) || std::fabs(p) <= k * e) return 0;
     return p > 0.0 ? 1 : -1;
   };
-  std::vector<bool> in_bulk(nz, false);
-  for (int iz : bulk) in_bulk[iz] = true;
   std::vector<RollCell> cells;
-  std::vector<std::vector<int>> cell_edges;
   std::vector<int> stack;
   for (int iz = first_row; iz < nz; ++iz)
     for (int edge = 1; edge < nr; ++edge) {
@@ -455,7 +459,6 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
       const int id = static_cast<int>(cells.size());
       RollCell cell;
       cell.sign = sign;
-      std::vector<int> edges;
       std::vector<bool> rows_reached(nz, false);
       double weight = 0.0, best = -1.0;
       cell.r_min = cell.z_min = HUGE_VAL;
@@ -465,7 +468,7 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
       while (!stack.empty()) {
         const int i = stack.back();
         stack.pop_back();
-        edges.push_back(i);
+        ++cell.edges;
         const int e = i % ne, z = i / ne;
         const double p = psi_at(e, z), r = grid.r_edge(e), h = grid.z_centre(z);
         if (std::fabs(p) > best) {
@@ -497,14 +500,12 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
           stack.push_back(static_cast<int>(j));
         }
       }
-      cell.edges = static_cast<int>(edges.size());
       cell.r_centre /= weight;
       cell.z_centre /= weight;
       int reached = 0;
       for (int row : bulk) reached += rows_reached[row] ? 1 : 0;
       cell.height_share = bulk.empty() ? 0.0 : static_cast<double>(reached) / bulk.size();
       cells.push_back(cell);
-      cell_edges.push_back(std::move(edges));
     }
 
   // The roll cells: for a wall that carries, the cell of the wall's sense
@@ -540,34 +541,6 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
       c.kind = CellKind::Cell;
   }
 
-  // The class, from the walls.
-  const WallVerdict vi = out.inner.verdict, vo = out.outer.verdict;
-  auto cell_or_empty = [&](int id) { return id >= 0 ? cells[id] : RollCell{}; };
-  if (vi == WallVerdict::Carries && vo == WallVerdict::Carries) {
-    out.roll_class = RollClass::Double;
-    const RollCell a = cell_or_empty(roll_cell[0]), b = cell_or_empty(roll_cell[1]);
-    const RollCell &weaker = std::fabs(a.psi) < std::fabs(b.psi) ? a : b;
-    out.strength = std::fabs(weaker.psi);
-    out.strength_error = weaker.error;
-  } else if (vo == WallVerdict::Carries && vi == WallVerdict::Free) {
-    out.roll_class = RollClass::Clockwise;
-    out.strength = cell_or_empty(roll_cell[1]).psi;
-    out.strength_error = cell_or_empty(roll_cell[1]).error;
-  } else if (vi == WallVerdict::Carries && vo == WallVerdict::Free) {
-    out.roll_class = RollClass::Counterclockwise;
-    out.strength = cell_or_empty(roll_cell[0]).psi;
-    out.strength_error = cell_or_empty(roll_cell[0]).error;
-  }
-
-  // Listed cells, most significant first.
-  for (const RollCell &c : cells)
-    if (c.kind == CellKind::Roll ||
-        (known(c.error) && std::fabs(c.psi) > criterion.cell_significance * c.error))
-      out.cells.push_back(c);
-  std::stable_sort(out.cells.begin(), out.cells.end(), [](const RollCell &a, const RollCell &b) {
-    return std::fabs(a.psi) / a.error > std::fabs(b.psi) / b.error;
-  });
-
   // The extremes of psi over the cell edges (significant or not).
   int extreme[2] = {-1, -1};
   for (int iz = first_row; iz < nz; ++iz)
@@ -587,6 +560,39 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
     c.z = c.z_min = c.z_max = c.z_centre = grid.z_centre(extreme[s] / ne);
     c.edges = 1;
   }
+
+  // The class, from the walls. A roll's strength is its cell's extreme, or,
+  // when its rows are too weak to make a cell one by one, the window's
+  // extreme of its sense.
+  const WallVerdict vi = out.inner.verdict, vo = out.outer.verdict;
+  auto roll_of = [&](int w) {
+    if (roll_cell[w] >= 0) return cells[roll_cell[w]];
+    return w == 0 ? out.negative : out.positive;
+  };
+  if (vi == WallVerdict::Carries && vo == WallVerdict::Carries) {
+    out.roll_class = RollClass::Double;
+    const RollCell a = roll_of(0), b = roll_of(1);
+    const RollCell &weaker = std::fabs(a.psi) < std::fabs(b.psi) ? a : b;
+    out.strength = std::fabs(weaker.psi);
+    out.strength_error = weaker.error;
+  } else if (vo == WallVerdict::Carries && vi == WallVerdict::Free) {
+    out.roll_class = RollClass::Clockwise;
+    out.strength = roll_of(1).psi;
+    out.strength_error = roll_of(1).error;
+  } else if (vi == WallVerdict::Carries && vo == WallVerdict::Free) {
+    out.roll_class = RollClass::Counterclockwise;
+    out.strength = roll_of(0).psi;
+    out.strength_error = roll_of(0).error;
+  }
+
+  // Listed cells, most significant first.
+  for (const RollCell &c : cells)
+    if (c.kind == CellKind::Roll ||
+        (known(c.error) && std::fabs(c.psi) > criterion.cell_significance * c.error))
+      out.cells.push_back(c);
+  std::stable_sort(out.cells.begin(), out.cells.end(), [](const RollCell &a, const RollCell &b) {
+    return std::fabs(a.psi) / a.error > std::fabs(b.psi) / b.error;
+  });
 
   // The order parameter and its jackknife error.
   out.order = order_of(window_down[0], window_down[1]);

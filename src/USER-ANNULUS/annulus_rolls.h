@@ -75,6 +75,22 @@ struct RollCriterion {
   // cells are always listed).
   double cell_significance = 5.0;
 };
+// The criterion's keys, one per field: the keywords of fix annulus/ave, the
+// keys of the engine's rolls section and (with '-' for '_') the options of
+// annulus-rolls.
+struct CriterionKey {
+  const char *name;
+  double RollCriterion::*field;
+};
+constexpr CriterionKey kCriterionKeys[] = {
+    {"wall_band", &RollCriterion::wall_band},
+    {"bulk_fraction", &RollCriterion::bulk_fraction},
+    {"height_fraction", &RollCriterion::height_fraction},
+    {"flux_fraction", &RollCriterion::flux_fraction},
+    {"significance", &RollCriterion::significance},
+    {"cell_significance", &RollCriterion::cell_significance}};
+// The key named so, or nullptr.
+const CriterionKey *criterion_key(const std::string &name);
 // Empty when the criterion is valid, else "KEY must ..., got VALUE".
 std::string criterion_error(const RollCriterion &criterion);
 // The radial edges of the two wall bands on a grid (in bins from each wall),

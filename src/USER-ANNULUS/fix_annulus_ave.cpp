@@ -18,9 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <iterator>
 #include <stdexcept>
-#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -84,16 +82,7 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
   int samples_per_block = 10;
   settings.min_weight = 10.0;
   bool wall_band_given = false;
-  // The roll criterion's keywords, each a field of annulus::RollCriterion,
-  // checked by the core's criterion_error() (which names the keyword).
   annulus::RollCriterion &criterion = settings.criterion;
-  const std::pair<const char *, double *> criterion_keywords[] = {
-      {"wall_band", &criterion.wall_band},
-      {"bulk_fraction", &criterion.bulk_fraction},
-      {"height_fraction", &criterion.height_fraction},
-      {"flux_fraction", &criterion.flux_fraction},
-      {"significance", &criterion.significance},
-      {"cell_significance", &criterion.cell_significance}};
   int iarg = 7;
   while (iarg < narg) {
     const std::string word = arg[iarg];
@@ -121,13 +110,11 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
                    arg[iarg + 1], arg[iarg + 2]);
       band_given = true;
       iarg += 3;
-    } else if (auto *field =
-                   std::find_if(std::begin(criterion_keywords), std::end(criterion_keywords),
-                                [&](const auto &k) { return word == k.first; });
-               field != std::end(criterion_keywords)) {
-      *field->second = number(lmp, narg, arg, iarg + 1, word.c_str());
-      if (field->second == &criterion.wall_band) wall_band_given = true;
-      // The keywords before were valid, so an error is this one's.
+    } else if (const annulus::CriterionKey *key = annulus::criterion_key(word)) {
+      // A keyword of the roll criterion, checked by the core as it is read:
+      // the keywords before were valid, so an error is this one's.
+      criterion.*key->field = number(lmp, narg, arg, iarg + 1, word.c_str());
+      if (key->field == &annulus::RollCriterion::wall_band) wall_band_given = true;
       const std::string invalid = annulus::criterion_error(criterion);
       if (!invalid.empty()) error->all(FLERR, iarg + 1, "Fix annulus/ave: {}", invalid);
       iarg += 2;

@@ -675,9 +675,17 @@ TEST(Rolls, WeakRowsDecideTogether)
   const int trials = 200;
   int classified = 0, wrong = 0, rows_clear = 0;
   for (int t = 0; t < trials; ++t) {
-    const RollAnalysis r = analyse_rolls(grid, input_of(grid, noisy_blocks(jz, kBlocks, kSigma, rng)));
-    if (r.roll_class == RollClass::Clockwise) ++classified;
-    else if (r.roll_class != RollClass::Unclear) ++wrong;
+    const RollAnalysis r =
+        analyse_rolls(grid, input_of(grid, noisy_blocks(jz, kBlocks, kSigma, rng)));
+    if (r.roll_class == RollClass::Clockwise) {
+      ++classified;
+      // With or without a roll cell (its edges may be too weak for one), the
+      // strength is the clockwise extreme.
+      EXPECT_GT(r.strength, 0.0);
+      EXPECT_LE(r.strength, r.positive.psi);
+    } else if (r.roll_class != RollClass::Unclear) {
+      ++wrong;
+    }
     int clear = 0;
     for (int iz = 0; iz < grid.nz(); ++iz)
       if (std::isfinite(r.outer.flux[iz]) &&

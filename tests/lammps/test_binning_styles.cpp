@@ -171,3 +171,35 @@ TEST(FixAnnulusAve, UsableBeforeTheFirstBlock)
 }
 
 }    // namespace
+
+namespace {
+
+// A grid too coarse for the wall bands (one radial bin): with the default
+// wall_band the fix warns once and writes its files without a roll analysis,
+// saying why; the same wall_band given explicitly is an error (in
+// test_bad_input).
+TEST(FixAnnulusAve, NoRollAnalysisOnAGridWithoutRoomForTheBands)
+{
+  BedScene scene;
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("annulus-coarse-" + std::to_string(getpid()) + ".txt"))
+                               .string();
+  const std::string lines = bed_scene(scene) +
+                            "compute bins all annulus/bin wall walls z 0 0.05 bin 11 1 sigma\n"
+                            "fix fields all annulus/ave 10 bins file " +
+                            file + " block 5\nrun 200\n";
+  const std::string warnings = annulus_test::warnings_of(lines);
+  EXPECT_NE(warnings.find("Fix annulus/ave: no roll analysis: the default wall_band 2"),
+            std::string::npos)
+      << warnings;
+  bool skipped = false, unclear = false;
+  for (const auto &line : read_lines(file)) {
+    if (line.rfind("# roll analysis skipped: wall_band 2", 0) == 0) skipped = true;
+    if (line.rfind("# rolls: unclear code 0", 0) == 0) unclear = true;
+  }
+  EXPECT_TRUE(skipped && unclear);
+  for (const char *suffix : {"", ".z", ".r", ".rolls", ".blocks"})
+    std::filesystem::remove(file + suffix);
+}
+
+}    // namespace

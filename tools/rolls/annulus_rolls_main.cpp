@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -24,9 +25,9 @@ struct Options {
   std::vector<std::string> paths;
   std::string blocks;
   bool json = false, cells = false, rows = false, defaults = false;
-  // Criterion keys given on the command line (NaN: the file's own).
-  double wall_band = NAN, bulk_fraction = NAN, height_fraction = NAN, flux_fraction = NAN,
-         significance = NAN, cell_significance = NAN;
+  // Criterion keys given on the command line (NaN: the file's own), in the
+  // order of kCriterionKeys.
+  double given[std::size(kCriterionKeys)] = {NAN, NAN, NAN, NAN, NAN, NAN};
 };
 
 struct Result {
@@ -74,14 +75,8 @@ void parse_blocks(const std::string &text, int &first, int &last)
 RollCriterion criterion_for(const Options &o, const FieldWindow &w)
 {
   RollCriterion c = o.defaults ? RollCriterion{} : w.criterion;
-  const std::pair<double, double *> given[] = {{o.wall_band, &c.wall_band},
-                                               {o.bulk_fraction, &c.bulk_fraction},
-                                               {o.height_fraction, &c.height_fraction},
-                                               {o.flux_fraction, &c.flux_fraction},
-                                               {o.significance, &c.significance},
-                                               {o.cell_significance, &c.cell_significance}};
-  for (const auto &[value, field] : given)
-    if (!std::isnan(value)) *field = value;
+  for (std::size_t k = 0; k < std::size(kCriterionKeys); ++k)
+    if (!std::isnan(o.given[k])) c.*kCriterionKeys[k].field = o.given[k];
   return c;
 }
 
@@ -232,15 +227,13 @@ int main(int argc, char **argv)
       ->type_name("FIRST:LAST");
   app.add_flag("--defaults", o.defaults,
                "start from the package's default criterion instead of each file's own");
-  app.add_option("--wall-band", o.wall_band, "width of the wall bands (grain diameters)");
-  app.add_option("--bulk-fraction", o.bulk_fraction, "fraction of the grains below the bulk top");
-  app.add_option("--height-fraction", o.height_fraction,
-                 "fraction of the bulk rows a wall's down-flow must reach");
-  app.add_option("--flux-fraction", o.flux_fraction,
-                 "a row is down above this fraction of the larger mean down-flux");
-  app.add_option("--significance", o.significance, "standard errors of a reliable difference");
-  app.add_option("--cell-significance", o.cell_significance,
-                 "standard errors of a listed cell's extreme");
+  for (std::size_t k = 0; k < std::size(kCriterionKeys); ++k) {
+    std::string option = std::string("--") + kCriterionKeys[k].name;
+    std::replace(option.begin(), option.end(), '_', '-');
+    app.add_option(option, o.given[k],
+                   std::string("the criterion's ") + kCriterionKeys[k].name +
+                       " (docs/fix_annulus_ave.rst)");
+  }
   app.add_flag("--json", o.json, "write JSON instead of a line per file");
   app.add_flag("--cells", o.cells, "list every cell under its file's line");
   app.add_flag("--rows", o.rows, "list each bulk row's down-flux at the two walls");

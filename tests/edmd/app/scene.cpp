@@ -110,6 +110,10 @@ namespace {
 
     void allow_only(std::initializer_list<const char *> known) const
     {
+      allow_only(std::vector<const char *>(known));
+    }
+    void allow_only(const std::vector<const char *> &known) const
+    {
       if (!present()) return;
       for (const auto &entry : node_) {
         const std::string key = entry.first.Scalar();
@@ -558,19 +562,13 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   // an error is the key's just read.
   const Section rolls = top.section("rolls");
   RollCriterion &criterion = scene.criterion;
-  const std::pair<const char *, double *> criterion_keys[] = {
-      {"wall_band", &criterion.wall_band},
-      {"bulk_fraction", &criterion.bulk_fraction},
-      {"height_fraction", &criterion.height_fraction},
-      {"flux_fraction", &criterion.flux_fraction},
-      {"significance", &criterion.significance},
-      {"cell_significance", &criterion.cell_significance}};
-  rolls.allow_only({"wall_band", "bulk_fraction", "height_fraction", "flux_fraction",
-                    "significance", "cell_significance"});
-  for (const auto &[key, field] : criterion_keys) {
-    *field = rolls.number(key, Kind::Plain, *field);
+  std::vector<const char *> names;
+  for (const CriterionKey &key : kCriterionKeys) names.push_back(key.name);
+  rolls.allow_only(names);
+  for (const CriterionKey &key : kCriterionKeys) {
+    criterion.*key.field = rolls.number(key.name, Kind::Plain, criterion.*key.field);
     const std::string invalid = criterion_error(criterion);
-    if (!invalid.empty()) rolls.fail_with(key, invalid);
+    if (!invalid.empty()) rolls.fail_with(key.name, invalid);
   }
   // Wall bands that do not fit the grid: an error when asked for, else no
   // roll analysis (the field files say why).

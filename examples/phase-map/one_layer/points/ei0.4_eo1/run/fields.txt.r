@@ -1,0 +1,41 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 32
+# grid (box units): nr 22 nz 20 ntheta 1 r 0.0175 0.0725 z 0 0.05 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 15000 blocks: 30 samples_per_block: 500 weighting: centre min_weight: 10
+# window (time units): start 2 block_duration 1
+# rolls: counterclockwise code 2 strength -0.253476 strength_error 0.0244595 order 1 order_error 0 upflow_r 13.75
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.302 bulk_rows 14 bulk_z 1.75 8.25 bulk_top 8.56391 flux_threshold 0.00985962
+# inner wall: carries band_edge_r 5.5 rows 14 down 12 up 2 confidence 1 mean_down_flux 0.0492981 error 0.0110413
+# outer wall: free band_edge_r 12.5 rows 14 down 0 up 14 confidence 0 mean_down_flux -0.10539 error 0.0128269
+# cells: 1 roll 1 eddy 0 cell 0
+# cell 1: counterclockwise roll psi -0.253476 error 0.0244595 r 10 z 6.75 extent_r 5 13.5 extent_z 1.75 9.75 centre 9.48439 6.15164 edges 271 height_share 1 touches inner,outer,base
+# extremes: positive psi 0.0115253 error 0.0096527 r 4.5 z 2.25 negative psi -0.253476 error 0.0244595 r 10 z 6.75
+# walls: e_iw 0.4 e_ow 1 equal-dissipation e_ow (Eq. 5) 0.855172
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 1.5286372 0.01606 2.7463672 0.03545 1.5215331 0.01059 2.7462278 0.03566
+2 4.75 1.8562238 0.01873 2.7692933 0.03452 1.8467045 0.0147 2.7671925 0.03459
+3 5.25 2.044523 0.02246 2.8136592 0.02738 2.0386745 0.01694 2.8105337 0.02733
+4 5.75 2.1908155 0.02277 2.8840696 0.03068 2.1852477 0.01771 2.880412 0.03063
+5 6.25 2.2754931 0.02236 2.9559977 0.02589 2.2598759 0.0189 2.9531447 0.02577
+6 6.75 2.3386715 0.01825 3.0710193 0.0279 2.3177242 0.01751 3.0676495 0.02798
+7 7.25 2.4200589 0.01898 3.1098842 0.02999 2.4103378 0.01839 3.108395 0.03038
+8 7.75 2.4918047 0.01726 3.1244712 0.02696 2.4783559 0.0153 3.1225171 0.02708
+9 8.25 2.5229513 0.0196 3.1318075 0.02395 2.5009937 0.01619 3.1314345 0.02412
+10 8.75 2.5322573 0.0178 3.2125674 0.03205 2.5284525 0.01411 3.2117233 0.03215
+11 9.25 2.5687876 0.02021 3.2500585 0.03137 2.5687778 0.01895 3.2498257 0.03107
+12 9.75 2.6177959 0.02089 3.2361879 0.02842 2.6045225 0.01769 3.236144 0.02857
+13 10.25 2.6394909 0.02101 3.2631205 0.0325 2.6338241 0.01858 3.2626995 0.03208
+14 10.75 2.6331371 0.0189 3.289042 0.02782 2.6270043 0.01558 3.2887712 0.02765
+15 11.25 2.6835075 0.01929 3.3399075 0.02384 2.6646221 0.01347 3.3394341 0.0239
+16 11.75 2.6919036 0.01627 3.340571 0.02415 2.6869802 0.01298 3.339946 0.02414
+17 12.25 2.74237 0.01638 3.3905768 0.02515 2.7281666 0.01212 3.3894549 0.02498
+18 12.75 2.7441755 0.01879 3.3617796 0.02587 2.7399102 0.01637 3.3608249 0.02588
+19 13.25 2.7439811 0.02088 3.4329698 0.0289 2.7471797 0.01687 3.431198 0.02902
+20 13.75 2.7407316 0.02386 3.5697023 0.03372 2.7422554 0.01763 3.5682774 0.03371
+21 14.25 nan nan nan nan nan nan nan nan
