@@ -50,5 +50,6 @@ for example in "$@"; do
         --prefix "acetal-vs-aluminium${engine:+-edmd}" >/dev/null
     done
   fi
+  "$here/scrub-paths.sh" "$keep"
   echo "keep-results: $example -> $keep ($(du -sh "$keep" | cut -f1))"
 done

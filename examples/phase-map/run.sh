@@ -6,7 +6,8 @@
 # the convergence checks and the soft-sphere points of README.md. Each sweep
 # resumes where it stopped when this script is run again. Outputs beside this
 # script: <sweep>/phase_map.txt, <sweep>/phase_map.png, <sweep>/log.txt (and
-# <sweep>/points/, one run per point, not kept in the repository).
+# <sweep>/points/, one run per point: field files and logs kept in the
+# repository, states not; the repository's path is scrubbed from the logs).
 #
 #   examples/phase-map/run.sh            # everything (about 25 min of CPU)
 #   examples/phase-map/run.sh maps       # only the two 5 x 5 maps (about 12 min)
@@ -25,7 +26,9 @@ cd "$here"
 # The two phase maps, default grid 0.2,0.4,0.6,0.8,1.0 on both axes.
 "$map" "$one" --out one_layer -j "$jobs"
 "$map" "$four" --out four_layers -j "$jobs"
-[ "${1:-all}" = maps ] && exit 0
+# The kept logs and tables without this machine's paths.
+scrub() { "$here/../scrub-paths.sh" one_layer four_layers one_layer_long one_layer_lammps; }
+[ "${1:-all}" = maps ] && { scrub; exit 0; }
 
 # Convergence: the classes from the first half of each point's blocks, by
 # reanalysis of the same runs (nothing is rerun; docs/annulus_rolls.rst).
@@ -43,3 +46,4 @@ cd "$here"
 "$map" "$one" --out one_layer_lammps -j "$jobs" --engine lammps --contact-time 3e-4 \
   --steps-per-contact 20 --inner 0.2 --outer 0.2,0.4,1.0 \
   --set 'run.averaging={periods: 750}' --set binning.block=250
+scrub

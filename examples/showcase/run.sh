@@ -7,9 +7,9 @@
 #
 #   run.sh [--quick] [A] [B] [C]      (default: all three)
 #
-# Full runs (outputs in run/): LAMMPS 2 s of settling and 24 s (A), 10 s (B),
-# 20 s (C) of averaging, about 8 s of CPU per simulated second each; the
-# engine 5 s and 50 s, about 0.4 s of CPU per simulated second. --quick
+# Full runs (outputs in run/): LAMMPS 2 s of settling and 24 s of averaging
+# (all three), about 10 s of CPU per simulated second each; the
+# engine 5 s and 50 s, about 0.5-1 s per simulated second. --quick
 # (outputs in run-quick/): LAMMPS 0.5 s and 1 s, the engine 1 s and 5 s:
 # a minute or two in all, too short for a classification.
 set -euo pipefail
@@ -26,7 +26,7 @@ for arg in "$@"; do
   esac
 done
 [ ${#scenes[@]} -gt 0 ] || scenes=(A B C)
-declare -A e_outer=([A]=0.9 [B]=0.2 [C]=0.6) duration=([A]=24 [B]=10 [C]=20)
+declare -A e_outer=([A]=0.9 [B]=0.2 [C]=0.6) duration=([A]=24 [B]=24 [C]=24)
 if [ $quick = 1 ]; then
   out=$here/run-quick
   lammps_times=(-var settle 0.5 -var block 0.1)

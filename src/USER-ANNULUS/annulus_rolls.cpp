@@ -394,7 +394,7 @@ RollAnalysis analyse_rolls(const CylindricalGrid &grid, const RollInput &in,
     }
     needed[w] = static_cast<int>(std::ceil(criterion.height_fraction * f.rows - 1e-9));
   }
-  if (nblocks >= 2) {
+  if (nblocks >= kVerdictBlocks) {
     // The same resamples for both walls, so that mirrored fields give
     // mirrored verdicts. A fixed seed and a portable generator: the same
     // data give the same verdicts everywhere.

@@ -120,6 +120,10 @@ struct RollCell {
 };
 
 enum class WallVerdict : int { Undecided = 0, Carries = 1, Free = 2 };
+// A wall's verdict needs at least this many complete blocks: resampling
+// fewer says little about the spread of their mean (the walls stay
+// undecided, the class unclear).
+constexpr int kVerdictBlocks = 10;
 const char *wall_verdict_name(WallVerdict verdict);
 
 // The down-flux along one wall: D(z) = -psi(r_lo + b, z) at the inner wall,
@@ -131,7 +135,7 @@ struct WallFlux {
   int down = 0, up = 0;    // rows above / below the flux threshold
   // The fraction of the bootstrap resamples of the blocks in which at least
   // height_fraction of the rows are above the flux threshold (NaN with
-  // fewer than 2 blocks).
+  // fewer than kVerdictBlocks blocks).
   double confidence = std::numeric_limits<double>::quiet_NaN();
   WallVerdict verdict = WallVerdict::Undecided;
   double mean_flux = 0.0, mean_flux_error = 0.0;    // mean of D over the rows examined

@@ -598,6 +598,21 @@ TEST(Rolls, WeakFullHeightSecondCellMakesADoubleRoll)
   EXPECT_EQ(faint.inner.verdict, WallVerdict::Free);
 }
 
+TEST(Rolls, FewBlocksGiveNoVerdict)
+{
+  // A strong roll over fewer than kVerdictBlocks complete blocks: resampling
+  // so few blocks says little, so no wall is decided; from that many on it is.
+  const CylindricalGrid grid = make_grid();
+  std::mt19937_64 rng(17);
+  const RollAnalysis few = analyse(grid, single_roll(kA), annulus::kVerdictBlocks - 1, kSigma, rng);
+  EXPECT_EQ(few.roll_class, RollClass::Unclear);
+  EXPECT_EQ(few.outer.verdict, WallVerdict::Undecided);
+  EXPECT_TRUE(std::isnan(few.outer.confidence));
+  EXPECT_GE(few.outer.down, few.outer.rows - 2);    // the rows' sides are still there
+  const RollAnalysis enough = analyse(grid, single_roll(kA), annulus::kVerdictBlocks, kSigma, rng);
+  EXPECT_EQ(enough.roll_class, RollClass::Clockwise);
+}
+
 TEST(Rolls, InvertedDoubleRollIsUnclear)
 {
   // Up at both walls, down in between: no wall carries a down-flow.

@@ -184,7 +184,9 @@ namespace {
       write_field_files(scene_.output.fields, accumulator_, analysis, settings);
       return "fields: " + std::to_string(accumulator_.samples()) + " samples, " +
              std::to_string(accumulator_.complete_blocks()) + " blocks, rolls " +
-             roll_class_name(analysis.rolls.roll_class) + ", written to " + scene_.output.fields;
+             roll_class_name(analysis.rolls.roll_class) + ", order parameter " +
+             format_number(analysis.rolls.order) + " +- " +
+             format_number(analysis.rolls.order_error) + ", written to " + scene_.output.fields;
     }
 
    private:
