@@ -9,6 +9,7 @@ add_executable(test_core
   core/test_fields.cpp
   core/test_geometry.cpp
   core/test_modes.cpp
+  core/test_output_file.cpp
   core/test_rolls.cpp)
 target_link_libraries(test_core PRIVATE annulus_core GTest::gtest_main)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,7 @@ add_library(annulus_core STATIC
   annulus_field_file.cpp
   annulus_fields.cpp
   annulus_modes.cpp
+  annulus_output_file.cpp
   annulus_rolls.cpp
   annulus_stability.cpp
   contact_maps.cpp)

@@ -2,6 +2,7 @@
 
 #include "annulus_geometry.h"
 #include "annulus_modes.h"
+#include "annulus_output_file.h"
 
 #include <cerrno>
 #include <cmath>
@@ -36,37 +37,6 @@ namespace {
     k.stream = std::sqrt(sigma / g);                     // psi is a rate
     return k;
   }
-
-  class File {
-   public:
-    explicit File(const std::string &path) : path_(path), temporary_(path + ".part")
-    {
-      fp_ = std::fopen(temporary_.c_str(), "w");
-      if (!fp_) throw std::runtime_error("cannot open " + temporary_ + " for writing");
-    }
-    ~File()
-    {
-      if (fp_) {
-        std::fclose(fp_);
-        std::remove(temporary_.c_str());
-      }
-    }
-    FILE *get() { return fp_; }
-    void commit()
-    {
-      const bool failed = std::ferror(fp_) != 0;
-      const bool closed = std::fclose(fp_) == 0;
-      fp_ = nullptr;
-      if (failed || !closed || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
-        std::remove(temporary_.c_str());
-        throw std::runtime_error("cannot write " + path_);
-      }
-    }
-
-   private:
-    std::string path_, temporary_;
-    FILE *fp_ = nullptr;
-  };
 
   const char *sense_name(int sign)
   {
@@ -292,9 +262,13 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
   const CylindricalGrid &grid = acc.grid();
   const Scales k = scales_of(s);
   const StreamFunction &psi = a.rolls.psi;
+  // Beside FILE; into FILE itself when it is a device or a FIFO (all of
+  // /dev/null, say, rather than new files in /dev).
+  const bool special = is_special_file(path);
+  auto companion = [&](const char *suffix) { return special ? path : path + suffix; };
 
   {
-    File file(path);
+    OutputFile file(path);
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "(r, z) bins");
     std::fprintf(fp,
@@ -325,7 +299,7 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
     file.commit();
   }
   {
-    File file(path + ".z");
+    OutputFile file(companion(".z"));
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "profiles against height");
     std::fprintf(fp, "# net_flux: the row's net upward flux (psi units, 0 in a steady state); "
@@ -353,7 +327,7 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
     file.commit();
   }
   {
-    File file(path + ".r");
+    OutputFile file(companion(".r"));
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "radial temperature profiles over a height band");
     std::fprintf(fp, "# band: z from %.8g to %.8g\n", s.band_lo * k.length, s.band_hi * k.length);
@@ -367,7 +341,7 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
     file.commit();
   }
   if (!a.mode_amplitudes.empty()) {
-    File file(path + ".modes");
+    OutputFile file(companion(".modes"));
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "azimuthal modes of the time-averaged density");
     std::fprintf(fp, "# floor_independent, floor_one_sample: amplitude of the mode for grains "
@@ -379,7 +353,7 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
     file.commit();
   }
   {
-    File file(path + ".rolls");
+    OutputFile file(companion(".rolls"));
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "roll series, one row per complete block");
     const RollAnalysis &r = a.rolls;
@@ -404,7 +378,7 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
     file.commit();
   }
   {
-    File file(path + ".blocks");
+    OutputFile file(companion(".blocks"));
     FILE *fp = file.get();
     write_header(fp, acc, a, s, "block counts and number fluxes");
     std::fprintf(fp, "# layout: for each complete block B, a line 'count B' with the mean grains "

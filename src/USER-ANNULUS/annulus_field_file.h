@@ -72,8 +72,10 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
                              const std::vector<double> &sector_counts);
 
 // Writes the files; throws std::runtime_error naming the file when it cannot.
-// Each file is written to a temporary name and renamed, so that a reader
-// never sees half a file and a failed write leaves the previous one intact.
+// Each file is written whole (annulus_output_file.h: a unique temporary
+// renamed over it), so that a reader never sees half a file and a failed
+// write leaves the previous one intact. When FILE is a device or a FIFO,
+// every file of the set is written into it in turn.
 void write_field_files(const std::string &path, const FieldAccumulator &acc,
                        const FieldAnalysis &analysis, const FieldFileSettings &settings);
 
