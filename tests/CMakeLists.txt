@@ -29,7 +29,8 @@ set(style_tests
   test_restart
   test_bad_input
   test_stability
-  test_stress_scenes)
+  test_stress_scenes
+  test_run_boundaries)
 foreach(name IN LISTS style_tests)
   add_executable(${name} lammps/${name}.cpp)
   target_link_libraries(${name} PRIVATE lammps_session annulus_core GTest::gtest_main)

@@ -20,9 +20,20 @@ double AnnulusArgs::number(LAMMPS *lmp, const std::string &command, int narg, ch
   // style nor the argument.
   errno = 0;
   const double value = std::strtod(arg[iarg], nullptr);
-  if (errno == ERANGE || !std::isfinite(value))
-    lmp->error->all(FLERR, iarg, "{}: {} must be a finite number, got '{}'", command, what,
-                    arg[iarg]);
+  const bool out_of_range = errno == ERANGE;
+  if (!std::isfinite(value))
+    lmp->error->all(FLERR, iarg,
+                    "{}: {} must be a finite number, got '{}' (beyond the range of a double, "
+                    "about 1.8e308)",
+                    command, what, arg[iarg]);
+  // strtod reports ERANGE on underflow too: a subnormal number (below
+  // 2.2e-308) is finite and taken as it is; a nonzero one that rounds to 0
+  // (below 4.9e-324) is not representable.
+  if (out_of_range && value == 0.0)
+    lmp->error->all(FLERR, iarg,
+                    "{}: {} '{}' is too close to 0 for a double (the smallest is about "
+                    "4.9e-324); give 0 or a larger number",
+                    command, what, arg[iarg]);
   return value;
 }
 

@@ -12,7 +12,8 @@ namespace LAMMPS_NS {
 class LAMMPS;
 
 namespace AnnulusArgs {
-  // arg[iarg] as a finite number; `command` is e.g. "Fix annulus/base".
+  // arg[iarg] as a finite number; `command` is e.g. "Fix annulus/base". A
+  // subnormal number is taken as it is; one that underflows to 0 is an error.
   double number(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
                 const std::string &what);
   // arg[iarg] as a whole number in [lowest, highest].

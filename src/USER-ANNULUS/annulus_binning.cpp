@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace annulus {
 
@@ -88,13 +91,68 @@ namespace {
   }
 }    // namespace
 
+namespace {
+  std::string format(const char *fmt, double a, double b = 0.0, double c = 0.0)
+  {
+    char text[256];
+    std::snprintf(text, sizeof(text), fmt, a, b, c);
+    return text;
+  }
+}    // namespace
+
+int bin_count(double lo, double hi, double width, long max_bins)
+{
+  if (!std::isfinite(width) || !(width > 0.0))
+    throw std::invalid_argument(format("width %.10g must be a finite number > 0", width));
+  const double range = hi - lo;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(range) || !(range > 0.0))
+    throw std::invalid_argument(format("the range %.10g to %.10g is empty or not finite", lo, hi));
+  // Compared as doubles: a count beyond long (or int) must not be converted
+  // first.
+  const long most = std::min<long>(max_bins, std::numeric_limits<int>::max());
+  const double count = std::round(range / width);    // as std::lround
+  if (!(count <= static_cast<double>(most)))
+    throw std::invalid_argument(
+        format("width %.10g gives %.3g bins over %.10g", width, count, range) + ", more than the " +
+        std::to_string(most) + " allowed");
+  return std::max(1, static_cast<int>(count));
+}
+
+std::string grid_difference(const GridSpec &then, const GridSpec &now)
+{
+  std::string text;
+  auto differs = [&](const char *name, double a, double b) {
+    if (a == b) return;
+    char part[160];
+    std::snprintf(part, sizeof(part), "%s%s %.10g, now %.10g", text.empty() ? "" : "; ", name, a,
+                  b);
+    text += part;
+  };
+  differs("nr", then.nr, now.nr);
+  differs("nz", then.nz, now.nz);
+  differs("sectors", then.ntheta, now.ntheta);
+  differs("r_lo", then.r_lo, now.r_lo);
+  differs("r_hi", then.r_hi, now.r_hi);
+  differs("z_lo", then.z_lo, now.z_lo);
+  differs("z_hi", then.z_hi, now.z_hi);
+  differs("axis x0", then.x0, now.x0);
+  differs("axis y0", then.y0, now.y0);
+  return text;
+}
+
 CylindricalGrid::CylindricalGrid(const GridSpec &spec) : spec_(spec)
 {
   if (spec.nr < 1 || spec.nz < 1 || spec.ntheta < 1)
     throw std::invalid_argument("grid needs at least one bin in r, z and theta");
-  if (!(spec.r_lo >= 0.0) || !(spec.r_hi > spec.r_lo))
-    throw std::invalid_argument("grid needs 0 <= r_lo < r_hi");
-  if (!(spec.z_hi > spec.z_lo)) throw std::invalid_argument("grid needs z_lo < z_hi");
+  if (!(spec.r_lo >= 0.0) || !(spec.r_hi > spec.r_lo) || !std::isfinite(spec.r_hi))
+    throw std::invalid_argument("grid needs 0 <= r_lo < r_hi, finite");
+  if (!(spec.z_hi > spec.z_lo) || !std::isfinite(spec.z_lo) || !std::isfinite(spec.z_hi))
+    throw std::invalid_argument("grid needs z_lo < z_hi, finite");
+  const long long bins = static_cast<long long>(spec.nr) * spec.nz;
+  if (bins > kMaxBins)
+    throw std::invalid_argument(std::to_string(spec.nr) + " x " + std::to_string(spec.nz) + " = " +
+                                std::to_string(bins) + " bins, more than the " +
+                                std::to_string(kMaxBins) + " allowed");
 }
 
 int CylindricalGrid::locate(double x, double y, double z) const

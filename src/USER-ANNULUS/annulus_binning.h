@@ -6,9 +6,24 @@
 #define ANNULUS_BINNING_H
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace annulus {
+
+// The largest number of (r, z) bins of a grid, and so of bins along r or z
+// (compute annulus/bin, the reference engine).
+constexpr long kMaxBins = 10000000;
+
+// The number of whole bins of about `width` that tile the range lo..hi:
+// round((hi - lo) / width), at least 1 (the bins are then widened or
+// narrowed to tile the range exactly). The one place where a width becomes a
+// count, for every user of the grid. Throws std::invalid_argument with a
+// message naming the width when the width is not a finite number > 0, the
+// range is not finite or not > 0, or the count would exceed max_bins (which
+// also keeps it an int): e.g. "width 1e-30 gives 5.5e+28 bins over 0.055,
+// more than the 10000000 allowed".
+int bin_count(double lo, double hi, double width, long max_bins = kMaxBins);
 
 struct GridSpec {
   double r_lo = 0.0, r_hi = 1.0;    // radial range (r_lo >= 0)
@@ -22,8 +37,8 @@ struct GridSpec {
 class CylindricalGrid {
  public:
   CylindricalGrid() = default;
-  // Throws std::invalid_argument on an empty or inverted range or nr, nz,
-  // ntheta < 1.
+  // Throws std::invalid_argument on an empty, inverted or non-finite range,
+  // nr, nz, ntheta < 1, or more than kMaxBins (r, z) bins.
   explicit CylindricalGrid(const GridSpec &spec);
 
   const GridSpec &spec() const { return spec_; }
@@ -59,6 +74,11 @@ class CylindricalGrid {
  private:
   GridSpec spec_;
 };
+
+// What differs between two grids, e.g. "nr 11, now 22; sectors 1, now 8"
+// (nr, nz, the sectors, the ranges and the axis), or "" when they are the
+// same.
+std::string grid_difference(const GridSpec &then, const GridSpec &now);
 
 // Area of the intersection of a disk of radius a whose centre is at distance
 // d from the origin with the disk of radius R about the origin (exact).

@@ -1,12 +1,36 @@
 #include "annulus_drive.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 
 namespace annulus {
 
 namespace {
   constexpr double kTwoPi = 6.283185307179586476925286766559;
-}
+
+  // The shortest of %.15g, %.16g, %.17g that reads back as the same double.
+  std::string number(double value)
+  {
+    char buffer[64];
+    for (int digits = 15; digits <= 17; ++digits) {
+      std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+      if (std::strtod(buffer, nullptr) == value) break;
+    }
+    return buffer;
+  }
+
+  // The phase modulo 2 pi, in [0, 2 pi). fmod is exact; adding 2 pi to a
+  // tiny negative remainder can round up to 2 pi itself.
+  double reduced_phase(double phase)
+  {
+    double reduced = std::fmod(phase, kTwoPi);
+    if (reduced < 0.0) reduced += kTwoPi;
+    if (reduced >= kTwoPi) reduced = 0.0;
+    return reduced;
+  }
+}    // namespace
 
 bool parse_drive_shape(const std::string &word, DriveShape &shape)
 {
@@ -36,14 +60,48 @@ const char *drive_shape_name(DriveShape shape)
 }
 
 BaseDrive::BaseDrive(DriveShape shape, double amplitude, double frequency, double phase,
-                     double mean_height) :
+                     double mean_height, double time_origin) :
     shape_(shape),
-    amplitude_(amplitude), frequency_(frequency), phase_(phase), mean_height_(mean_height)
-{}
+    amplitude_(amplitude), frequency_(frequency), phase_(reduced_phase(phase)),
+    mean_height_(mean_height), time_origin_(time_origin)
+{
+  const std::string problem = time_origin_problem(frequency, time_origin);
+  if (!problem.empty()) throw std::invalid_argument(problem);
+}
+
+BaseDrive BaseDrive::with_time_origin(double time_origin) const
+{
+  return BaseDrive(shape_, amplitude_, frequency_, phase_, mean_height_, time_origin);
+}
+
+std::string BaseDrive::time_origin_problem(double frequency, double time_origin)
+{
+  if (time_origin == 0.0) return "";
+  if (!std::isfinite(time_origin))
+    return "the drive's time origin must be a finite number, got " + number(time_origin);
+  const double periods = std::fabs(frequency * time_origin);
+  if (periods <= kMaxClockPeriods) return "";
+  return "the drive's time origin " + number(time_origin) + " lies " + number(periods) +
+         " periods (of " + number(1.0 / frequency) + ") from t = 0, beyond the " +
+         number(kMaxClockPeriods) +
+         " within which a double resolves 1e-9 of a period: the base would move in coarse "
+         "jumps or freeze; give a time origin near the simulation time";
+}
+
+std::string BaseDrive::clock_problem(double t) const
+{
+  const double periods = std::fabs(frequency_ * (t - time_origin_));
+  if (periods <= kMaxClockPeriods) return "";
+  return "at time " + number(t) + " the drive's clock reads " + number(periods) +
+         " periods since its time origin " + number(time_origin_) + ", beyond the " +
+         number(kMaxClockPeriods) +
+         " within which a double resolves 1e-9 of a period: the base would move in coarse "
+         "jumps or freeze; move the time origin closer to the simulation time";
+}
 
 double BaseDrive::cycle_fraction(double t) const
 {
-  const double cycles = frequency_ * t + phase_ / kTwoPi;
+  const double cycles = frequency_ * (t - time_origin_) + phase_ / kTwoPi;
   double s = cycles - std::floor(cycles);
   // floor() of a value just below an integer can leave s == 1 after rounding.
   if (s >= 1.0) s = 0.0;

@@ -18,15 +18,34 @@ enum class DriveShape {
 bool parse_drive_shape(const std::string &word, DriveShape &shape);
 const char *drive_shape_name(DriveShape shape);
 
-// The phase uses the sine's convention for every shape: at phase 0 and t = 0
-// the base is at its mean height and rising. At phase pi/2 the sine and the
-// sawtooth are at the top; the ramp, a whole period from -A to +A, is then at
-// +A/2 and jumps from +A to -A at phase pi.
+// The phase uses the sine's convention for every shape: at phase 0 and t = t0
+// (the time origin) the base is at its mean height and rising. At phase pi/2
+// the sine and the sawtooth are at the top; the ramp, a whole period from -A
+// to +A, is then at +A/2 and jumps from +A to -A at phase pi.
+//
+// The drive's clock is the number of periods f (t - t0) + phase / (2 pi).
+// - The phase is reduced modulo 2 pi on input: phase() is in [0, 2 pi), and
+//   a phase p + 2 pi k gives the drive of p (to the rounding of the given
+//   double). A non-finite phase stays non-finite (NaN), for the caller's
+//   checks.
+// - A double resolves 2^-30 (1e-9) of a period only while the clock stays
+//   within kMaxClockPeriods = 2^22 (4.2e6) periods of its origin; beyond,
+//   the base would move in coarse jumps or freeze. The constructor refuses
+//   (std::invalid_argument, naming the value) a time origin t0 that is not
+//   finite or more than kMaxClockPeriods periods from t = 0, and
+//   clock_problem(t) tells whether the clock at a time t is still resolved.
+// Code that works with the clock directly (phase() and frequency(), e.g. to
+// find the pieces of the sawtooth) must use t - time_origin() as the time.
 class BaseDrive {
  public:
+  static constexpr double kMaxClockPeriods = 4194304.0;    // 2^22
+
   BaseDrive() = default;
   BaseDrive(DriveShape shape, double amplitude, double frequency, double phase = 0.0,
-            double mean_height = 0.0);
+            double mean_height = 0.0, double time_origin = 0.0);
+
+  // The same drive with another time origin (validated as in the constructor).
+  BaseDrive with_time_origin(double time_origin) const;
 
   double position(double t) const;
   // Right-continuous: at a turning point or jump, the velocity of the piece
@@ -36,11 +55,19 @@ class BaseDrive {
   double peak_speed() const;
   double period() const { return 1.0 / frequency_; }
 
+  // "" when the clock at time t is within kMaxClockPeriods of the time
+  // origin, else a sentence that says why the drive cannot resolve it.
+  std::string clock_problem(double t) const;
+  // "" when the time origin is usable with this frequency (see above), else
+  // the reason, naming the value.
+  static std::string time_origin_problem(double frequency, double time_origin);
+
   DriveShape shape() const { return shape_; }
   double amplitude() const { return amplitude_; }
   double frequency() const { return frequency_; }
-  double phase() const { return phase_; }
+  double phase() const { return phase_; }    // in [0, 2 pi)
   double mean_height() const { return mean_height_; }
+  double time_origin() const { return time_origin_; }
 
  private:
   // Fraction of the period elapsed since the last upward zero crossing of the
@@ -52,6 +79,7 @@ class BaseDrive {
   double frequency_ = 1.0;
   double phase_ = 0.0;
   double mean_height_ = 0.0;
+  double time_origin_ = 0.0;
 };
 
 }    // namespace annulus

@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -262,14 +264,10 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
   const CylindricalGrid &grid = acc.grid();
   const Scales k = scales_of(s);
   const StreamFunction &psi = a.rolls.psi;
-  // Beside FILE; into FILE itself when it is a device or a FIFO (all of
-  // /dev/null, say, rather than new files in /dev).
-  const bool special = is_special_file(path);
-  auto companion = [&](const char *suffix) { return special ? path : path + suffix; };
+  // The files of the set, in their order in a device.
+  std::vector<std::pair<const char *, std::function<void(FILE *)>>> sections;
 
-  {
-    OutputFile file(path);
-    FILE *fp = file.get();
+  sections.emplace_back("", [&](FILE *fp) {
     write_header(fp, acc, a, s, "(r, z) bins");
     std::fprintf(fp,
                  "# psi is at the bin's outer radial edge and the bin's height (psi = 0 at both "
@@ -296,11 +294,8 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
         std::fprintf(fp, " %.8g %.4g %d\n", psi.at(ir + 1, iz) * k.stream,
                      psi.error_at(ir + 1, iz) * k.stream, st.reliable ? 1 : 0);
       }
-    file.commit();
-  }
-  {
-    OutputFile file(companion(".z"));
-    FILE *fp = file.get();
+  });
+  sections.emplace_back(".z", [&](FILE *fp) {
     write_header(fp, acc, a, s, "profiles against height");
     std::fprintf(fp, "# net_flux: the row's net upward flux (psi units, 0 in a steady state); "
                      "inner, outer: the wall's down-flux on the bulk rows (psi units), with its "
@@ -324,11 +319,8 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
                         grid.z_centre(iz) <= r.bulk_z_top;
       std::fprintf(fp, " %d\n", bulk ? 1 : 0);
     }
-    file.commit();
-  }
-  {
-    OutputFile file(companion(".r"));
-    FILE *fp = file.get();
+  });
+  sections.emplace_back(".r", [&](FILE *fp) {
     write_header(fp, acc, a, s, "radial temperature profiles over a height band");
     std::fprintf(fp, "# band: z from %.8g to %.8g\n", s.band_lo * k.length, s.band_hi * k.length);
     std::fprintf(fp, "# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err\n");
@@ -338,23 +330,18 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
         write_field(fp, profile[ir], k.temperature);
       std::fprintf(fp, "\n");
     }
-    file.commit();
-  }
-  if (!a.mode_amplitudes.empty()) {
-    OutputFile file(companion(".modes"));
-    FILE *fp = file.get();
-    write_header(fp, acc, a, s, "azimuthal modes of the time-averaged density");
-    std::fprintf(fp, "# floor_independent, floor_one_sample: amplitude of the mode for grains "
-                     "placed at random, all samples' grains independent or one sample's\n");
-    std::fprintf(fp, "# columns: m amplitude floor_independent floor_one_sample\n");
-    for (size_t m = 0; m < a.mode_amplitudes.size(); m++)
-      std::fprintf(fp, "%zu %.8g %.6g %.6g\n", m, a.mode_amplitudes[m], a.mode_floor_independent[m],
-                   a.mode_floor_one_sample[m]);
-    file.commit();
-  }
-  {
-    OutputFile file(companion(".rolls"));
-    FILE *fp = file.get();
+  });
+  if (!a.mode_amplitudes.empty())
+    sections.emplace_back(".modes", [&](FILE *fp) {
+      write_header(fp, acc, a, s, "azimuthal modes of the time-averaged density");
+      std::fprintf(fp, "# floor_independent, floor_one_sample: amplitude of the mode for grains "
+                       "placed at random, all samples' grains independent or one sample's\n");
+      std::fprintf(fp, "# columns: m amplitude floor_independent floor_one_sample\n");
+      for (size_t m = 0; m < a.mode_amplitudes.size(); m++)
+        std::fprintf(fp, "%zu %.8g %.6g %.6g\n", m, a.mode_amplitudes[m],
+                     a.mode_floor_independent[m], a.mode_floor_one_sample[m]);
+    });
+  sections.emplace_back(".rolls", [&](FILE *fp) {
     write_header(fp, acc, a, s, "roll series, one row per complete block");
     const RollAnalysis &r = a.rolls;
     std::fprintf(fp,
@@ -375,11 +362,8 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
                    row.psi_negative * k.stream, row.inner_flux * k.stream,
                    row.outer_flux * k.stream, row.order);
     }
-    file.commit();
-  }
-  {
-    OutputFile file(companion(".blocks"));
-    FILE *fp = file.get();
+  });
+  sections.emplace_back(".blocks", [&](FILE *fp) {
     write_header(fp, acc, a, s, "block counts and number fluxes");
     std::fprintf(fp, "# layout: for each complete block B, a line 'count B' with the mean grains "
                      "per sample of every bin, then a line 'j_z B' with its number flux (file "
@@ -393,8 +377,61 @@ void write_field_files(const std::string &path, const FieldAccumulator &acc, con
       for (double j : fluxes[b]) std::fprintf(fp, " %.4g", j * k.flux);
       std::fprintf(fp, "\n");
     }
+  });
+
+  // A device or a FIFO takes the whole set in turn, in one opening (all of
+  // /dev/null, say, rather than new files in /dev); else every file is
+  // written to its temporary and all are complete before any replaces the
+  // old one, so that a failure leaves the whole old set.
+  if (is_special_file(path)) {
+    OutputFile file(path);
+    for (const auto &section : sections) section.second(file.get());
     file.commit();
+    return;
   }
+  std::vector<std::unique_ptr<OutputFile>> files;
+  for (const auto &section : sections) {
+    files.push_back(std::make_unique<OutputFile>(path + section.first));
+    section.second(files.back()->get());
+    files.back()->finish();
+  }
+  for (auto &file : files) file->commit();
+}
+
+std::vector<std::string> field_file_paths(const std::string &path, bool modes)
+{
+  if (is_special_file(path)) return {path};
+  std::vector<std::string> paths;
+  for (const char *suffix : {"", ".z", ".r", ".modes", ".rolls", ".blocks"})
+    if (modes || std::strcmp(suffix, ".modes") != 0) paths.push_back(path + suffix);
+  return paths;
+}
+
+std::string field_files_problem(const std::string &path, bool modes)
+{
+  for (const std::string &file : field_file_paths(path, modes)) {
+    const std::string problem = output_problem(file);
+    if (!problem.empty()) return file == path ? problem : file + ": " + problem;
+  }
+  return "";
+}
+
+FieldFilesWritten write_field_files_to_first(const std::vector<std::string> &paths,
+                                             const FieldAccumulator &acc,
+                                             const FieldAnalysis &analysis,
+                                             const FieldFileSettings &settings)
+{
+  FieldFilesWritten result;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    try {
+      write_field_files(paths[i], acc, analysis, settings);
+      result.index = static_cast<int>(i);
+      return result;
+    } catch (const std::exception &e) {
+      result.failures.push_back(e.what());
+    }
+  }
+  return result;
 }
 
 FieldWindow read_field_window(const std::string &path, int first_block, int last_block)
@@ -406,6 +443,7 @@ FieldWindow read_field_window(const std::string &path, int first_block, int last
   bool have_grid = false, have_samples = false;
   double sigma_box = 0.0;
   std::vector<std::string> columns;
+  std::string time_line, samples_line;    // the writing's identity, for FILE.blocks
   std::size_t data_start = lines.size();
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string &l = lines[i];
@@ -415,6 +453,8 @@ FieldWindow read_field_window(const std::string &path, int first_block, int last
       break;
     }
     const std::vector<std::string> words = words_of(l);
+    if (starts_with(l, "# time:")) time_line = l;
+    if (starts_with(l, "# samples:")) samples_line = l;
     if (starts_with(l, "# source: ")) {
       w.source = l.substr(10);
     } else if (starts_with(l, "# grid (box units):")) {
@@ -511,6 +551,32 @@ FieldWindow read_field_window(const std::string &path, int first_block, int last
   const std::string blocks_path = path + ".blocks";
   const std::vector<std::string> block_lines = read_lines(blocks_path);
   check_format(blocks_path, block_lines[0]);
+  // The blocks must be those of FILE's window: the same writing, whose time
+  // and samples every file's header gives.
+  for (const std::string *line : {&time_line, &samples_line}) {
+    const std::string key = line == &time_line ? "# time:" : "# samples:";
+    std::string theirs;
+    for (const std::string &l : block_lines) {
+      if (!starts_with(l, "#")) break;
+      if (starts_with(l, key.c_str())) {
+        theirs = l;
+        break;
+      }
+    }
+    if (theirs != *line) {
+      auto value = [&](const std::string &l) {
+        if (l.empty()) return std::string("missing");
+        std::string v = l.substr(key.size());
+        if (!v.empty() && v[0] == ' ') v.erase(0, 1);
+        return "'" + v + "'";
+      };
+      fail(blocks_path, 0,
+           "not from the same writing as " + path + ": " + key.substr(2) + " " + value(theirs) +
+               " here, " + value(*line) + " in " + path +
+               " (a set mixed by a writer stopped while replacing it, or by two writers: "
+               "write it again)");
+    }
+  }
   std::vector<std::vector<double>> block_count, block_jz;
   for (std::size_t i = 1; i < block_lines.size(); ++i) {
     const int n = static_cast<int>(i) + 1;

@@ -73,11 +73,37 @@ FieldAnalysis analyse_fields(const FieldAccumulator &acc, const FieldFileSetting
 
 // Writes the files; throws std::runtime_error naming the file when it cannot.
 // Each file is written whole (annulus_output_file.h: a unique temporary
-// renamed over it), so that a reader never sees half a file and a failed
-// write leaves the previous one intact. When FILE is a device or a FIFO,
-// every file of the set is written into it in turn.
+// renamed over it), so that a reader never sees half a file, and every file
+// of the set is complete in its temporary before any is renamed: a failed
+// writing (a full disk, a vanished directory) leaves the previous set intact
+// and whole. When FILE is a device or a FIFO, every file of the set is
+// written into it in turn, in one opening. Every file's header has the same
+// '# time:' and '# samples:' lines: a reader can tell files of one writing
+// (read_field_window() refuses a FILE.blocks of another).
 void write_field_files(const std::string &path, const FieldAccumulator &acc,
                        const FieldAnalysis &analysis, const FieldFileSettings &settings);
+
+// The files of the set of FILE (FILE.modes with `modes`): FILE and its
+// companions, or FILE alone when it is a device or a FIFO.
+std::vector<std::string> field_file_paths(const std::string &path, bool modes);
+
+// Why the set of FILE could not be written (output_problem() of each of its
+// files, the first problem found, naming the file when it is a companion),
+// or "".
+std::string field_files_problem(const std::string &path, bool modes);
+
+// The outcome of write_field_files_to_first().
+struct FieldFilesWritten {
+  int index = -1;                       // the path written, -1 when none could be
+  std::vector<std::string> failures;    // why each path before it (or every one) failed
+};
+
+// Writes the whole set to the first of `paths` that takes it (a fallback when
+// FILE cannot be written): never half a set in one place.
+FieldFilesWritten write_field_files_to_first(const std::vector<std::string> &paths,
+                                             const FieldAccumulator &acc,
+                                             const FieldAnalysis &analysis,
+                                             const FieldFileSettings &settings);
 
 // A window of a written field file set (FILE and FILE.blocks), in the files'
 // units (reduced or box), ready for analyse_rolls().
@@ -102,7 +128,9 @@ struct FieldWindow {
 // block included); otherwise the mean of blocks first..last of FILE.blocks,
 // with the reliability of those blocks alone. Throws std::runtime_error
 // ("PATH:LINE: what is wrong") on a missing or malformed file, a file of
-// another format, or blocks out of range.
+// another format, blocks out of range, or a FILE.blocks from another writing
+// than FILE (its '# time:' or '# samples:' line differs: a set mixed by a
+// writer killed while renaming, or by two writers).
 FieldWindow read_field_window(const std::string &path, int first_block = 1, int last_block = 0);
 
 }    // namespace annulus

@@ -16,15 +16,35 @@ namespace {
   // error stays below 1%, so each value is on the safe side of the true
   // limit. Hooke e = 0.2 and Hertz e = 0.2 are from
   // bench/restitution/restitution_table.py (base): Hooke 1.29% at
-  // t_c/20.3, falling as dt^2; Hertz 1.03% at t_c/50.7.
+  // t_c/20.3, falling as dt^2; Hertz 1.03% at t_c/50.7. Below e = 0.1 (issue
+  // 15, item 14): the same measurement (12 offsets, all three surfaces, 0.3
+  // m/s) on a sweep of steps per contact falling by 1.25 from 1e5, the
+  // coarsest step of it below 1% (16 Dec 2026); the Hooke limits are the
+  // same on the three surfaces, the Hertz ones the worst of them. The error
+  // stays of order 2 (Hooke) and 1.0 to 1.5 (Hertz) there.
   constexpr LimitPoint kHookeLimits[] = {
-      {0.1, 35.4}, {0.2, 23.1}, {0.5, 13.1}, {0.91, 13.1}, {1.2, 13.1}};
+      {1e-8, 1808.1}, {1e-6, 925.7}, {1e-5, 592.5}, {1e-4, 379.2}, {1e-3, 155.3},
+      {0.01, 63.6},   {0.02, 50.9},  {0.05, 40.7},  {0.1, 35.4},   {0.2, 23.1},
+      {0.5, 13.1},    {0.91, 13.1},  {1.2, 13.1}};
   constexpr LimitPoint kHertzLimits[] = {
-      {0.1, 100.4}, {0.2, 52.0}, {0.5, 35.4}, {0.91, 9.3}, {1.2, 9.3}};
+      {1e-8, 5650.3}, {1e-6, 1851.5}, {1e-5, 1185.0}, {1e-4, 606.7}, {1e-3, 361.6},
+      {0.01, 159.0},  {0.02, 159.0},  {0.05, 101.8},  {0.1, 100.4},  {0.2, 52.0},
+      {0.5, 35.4},    {0.91, 9.3},    {1.2, 9.3}};
 
+  // Between two measured restitutions linear in ln e; above the largest the
+  // value there (the limit no longer changes with e); below the smallest
+  // (1e-8, where the rebound speed, 1e-8 of the impact, starts to drown in
+  // round-off) a power of e with the exponent of the last two points, which
+  // falls as e -> 0, so that the extrapolation asks for more steps than the
+  // trend.
   template <size_t N> double interpolate(const LimitPoint (&points)[N], double restitution)
   {
-    if (restitution <= points[0].restitution) return points[0].steps;
+    if (!(restitution > 0.0)) return HUGE_VAL;
+    if (restitution < points[0].restitution) {
+      const double slope = std::log(points[1].steps / points[0].steps) /
+                           std::log(points[1].restitution / points[0].restitution);
+      return points[0].steps * std::pow(restitution / points[0].restitution, slope);
+    }
     if (restitution >= points[N - 1].restitution) return points[N - 1].steps;
     for (size_t k = 1; k < N; ++k)
       if (restitution <= points[k].restitution) {

@@ -13,9 +13,11 @@
 namespace annulus {
 
 // Timesteps per contact at which the worst restitution error of a boundary
-// contact (any surface, any start offset) reaches 1%: measured for e = 0.1,
-// 0.2, 0.5, 0.91, 1.2 and interpolated in ln e between them; below 0.1 and
-// above 1.2 the nearest measured value (unmeasured there).
+// contact (any surface, any start offset) reaches 1%: measured for e = 1e-8,
+// 1e-6, 1e-5, 1e-4, 1e-3, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.91, 1.2 and
+// interpolated in ln e between them; above 1.2 the value at 1.2, below 1e-8
+// extrapolated as a power of e (see docs/contact_models.rst); infinite for
+// e <= 0.
 double steps_for_one_percent_error(NormalLaw law, double restitution);
 // Estimated worst restitution error (a fraction, 0.01 = 1%) at `steps`
 // timesteps per contact: 1% x (n_1 / steps)^p with n_1 as above and the

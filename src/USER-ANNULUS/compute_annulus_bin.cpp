@@ -7,6 +7,7 @@
 #include "annulus_args.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_annulus_base.h"
 #include "fix_annulus_wall.h"
@@ -68,12 +69,19 @@ ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR,
                "Compute annulus/bin requires atom attributes radius and rmass (atom_style sphere)");
+  // The bins are rings of an annulus and their packing fraction that of
+  // spheres in a volume: a 2-d simulation has neither.
+  if (domain->dimension != 3)
+    error->all(FLERR,
+               "Compute annulus/bin: needs a 3-d simulation (annular bins, grains as spheres); "
+               "got dimension {}",
+               domain->dimension);
 
   double r_lo = -1.0, r_hi = -1.0, z_lo = 0.0, z_hi = 0.0, x0 = 0.0, y0 = 0.0;
   double dr = 0.0, dz = 0.0;
   bool have_radii = false, have_z = false, have_bin = false, have_axis = false;
   bool z_from_base = false, in_diameters = true, diameter_given = false;
-  int ntheta = 1, z_arg = -1;
+  int ntheta = 1, z_arg = -1, bin_arg = -1;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -126,6 +134,7 @@ ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, iarg + 3, "Compute annulus/bin: bin units must be sigma or box, got '{}'",
                    arg[iarg + 3]);
       have_bin = true;
+      bin_arg = iarg;
       iarg += 4;
     } else if (word == "axis") {
       x0 = number(lmp, narg, arg, iarg + 1, "axis x0");
@@ -182,20 +191,36 @@ ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
     dz *= diameter;
   }
 
-  // Whole bins: the widths are rounded so that the bins tile the ranges.
+  // Whole bins: the widths are rounded so that the bins tile the ranges (the
+  // core's one rule, which refuses widths that give too many bins).
   annulus::GridSpec spec;
   spec.r_lo = r_lo;
   spec.r_hi = r_hi;
   spec.z_lo = z_lo;
   spec.z_hi = z_hi;
-  spec.nr = std::max(1L, std::lround((r_hi - r_lo) / dr));
-  spec.nz = std::max(1L, std::lround((z_hi - z_lo) / dz));
   spec.ntheta = ntheta;
   spec.x0 = x0;
   spec.y0 = y0;
-  if (static_cast<double>(spec.nr) * spec.nz > 1.0e7)
-    error->all(FLERR, "Compute annulus/bin: {} x {} bins is too many", spec.nr, spec.nz);
-  grid = annulus::CylindricalGrid(spec);
+  const std::string bin_words =
+      fmt::format("'bin {} {} {}'", arg[bin_arg + 1], arg[bin_arg + 2], arg[bin_arg + 3]);
+  for (int k = 0; k < 2; ++k) {
+    const char *what = k == 0 ? "radial" : "vertical";
+    try {
+      if (k == 0)
+        spec.nr = annulus::bin_count(r_lo, r_hi, dr);
+      else
+        spec.nz = annulus::bin_count(z_lo, z_hi, dz);
+    } catch (const std::invalid_argument &e) {
+      error->all(FLERR, bin_arg + 1 + k, "Compute annulus/bin: {} bin width {} in {}{}: {}", what,
+                 arg[bin_arg + 1 + k], bin_words,
+                 in_diameters ? fmt::format(" (sigma {})", diameter) : std::string(), e.what());
+    }
+  }
+  try {
+    grid = annulus::CylindricalGrid(spec);
+  } catch (const std::invalid_argument &e) {
+    error->all(FLERR, bin_arg + 1, "Compute annulus/bin: {}: {}", bin_words, e.what());
+  }
 
   array_flag = 1;
   size_array_rows = grid.nbins();

@@ -1,5 +1,6 @@
 #include "contact_maps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -67,16 +68,21 @@ ScaledHertzImpact integrate_hertz_impact(double alpha)
 {
   // Classical RK4 on (x, x'); the step is small against the elastic contact
   // time (about 3.22), and the exit is located by linear interpolation.
-  constexpr double h = 2.0e-5;
+  // Strongly damped contacts (e -> 0, alpha -> sqrt 5) end ever more slowly
+  // (s = 60 at e = 1e-6, 152 at 1e-8, 3.7e3 at 1e-15): after s = 8 the step
+  // grows in proportion to s, which keeps its relative size, so that such
+  // contacts are followed to their end (issue 15, item 14).
+  constexpr double h0 = 2.0e-5, h_grows_from = 8.0;
   auto accel = [alpha](double x, double v) {
     if (x <= 0.0) return 0.0;
     return -x * std::sqrt(x) - alpha * std::sqrt(std::sqrt(x)) * v;
   };
   ScaledHertzImpact out;
   double x = 0.0, v = 1.0, t = 0.0;
-  // A contact still open at s = 200 (strong overdamping) counts as no rebound.
-  constexpr long max_steps = static_cast<long>(200.0 / h);
-  for (long step = 0; step < max_steps; ++step) {
+  // A contact still open at s = 1e9 counts as no rebound.
+  constexpr double max_time = 1.0e9;
+  for (long step = 0; t < max_time; ++step) {
+    const double h = h0 * std::max(1.0, t / h_grows_from);
     const double k1x = v, k1v = accel(x, v);
     const double k2x = v + 0.5 * h * k1v, k2v = accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
     const double k3x = v + 0.5 * h * k2v, k3v = accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);

@@ -44,6 +44,9 @@ struct ScaledHertzImpact {
   double contact_time = 0.0;    // in units of L / v0
   double max_overlap = 0.0;     // in units of L
 };
+// Followed to the end of the contact however strongly damped (the scaled
+// time grows without bound as e -> 0: 60 at e = 1e-6, 3.7e3 at 1e-15); a
+// contact still open at s = 1e9 gives an infinite contact time.
 ScaledHertzImpact integrate_hertz_impact(double alpha);
 
 // Hertz contact time for an impact at speed v0 with restitution e.

@@ -12,12 +12,14 @@
 #include "error.h"
 #include "fix_annulus_base.h"
 #include "fix_annulus_wall.h"
+#include "group.h"
 #include "modify.h"
 #include "update.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 using namespace LAMMPS_NS;
@@ -64,8 +66,8 @@ double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
 ------------------------------------------------------------------------- */
 
 FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), bins(nullptr), gravity_given(false), band_given(false), write_every(0),
-    analysed_samples(-1)
+    Fix(lmp, narg, arg), destination(0), bins(nullptr), bins_group(0), gravity_given(false),
+    band_given(false), write_every(0), analysed_samples(-1)
 {
   if (narg < 7) utils::missing_cmd_args(FLERR, "fix annulus/ave", error);
   const long every = whole_number(lmp, narg, arg, 3, "Nevery", 1);
@@ -74,6 +76,7 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
   compute_id = arg[4];
   bins = dynamic_cast<ComputeAnnulusBin *>(modify->get_compute_by_id(compute_id));
   if (!bins) error->all(FLERR, 4, "Fix annulus/ave: '{}' is not a compute annulus/bin", compute_id);
+  bins_group = bins->igroup;
   if (strcmp(arg[5], "file") != 0)
     error->all(FLERR, 5, "Fix annulus/ave: expected 'file FILE' after the compute ID, got '{}'",
                arg[5]);
@@ -168,6 +171,29 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
                                                             samples_per_block);
   if (grid.ntheta() > 1) sector_counts.assign(grid.ntheta(), 0.0);
 
+  // FILE is checked now, not after the run: every file of its set (only
+  // the first processor writes them).
+  const std::string problem =
+      on_first_rank(comm->me == 0 ? annulus::field_files_problem(path, modes()) : "");
+  if (!problem.empty())
+    error->all(FLERR, 6, "Fix annulus/ave: cannot write file '{}': {}", path, problem);
+  // The fallbacks of a writing that fails, fixed now: the working directory
+  // and the system's temporary directory, named after the fix ID.
+  destinations.push_back(path);
+  namespace fs = std::filesystem;
+  const std::string fallback = "annulus-ave-" + std::string(id) + ".txt";
+  std::error_code ec;
+  fs::path cwd = fs::current_path(ec);
+  if (!ec) destinations.push_back((cwd / fallback).string());
+  fs::path tmp = fs::temp_directory_path(ec);
+  if (!ec) destinations.push_back((tmp / fallback).string());
+  const fs::path absolute_file = fs::absolute(path, ec).lexically_normal();
+  for (std::size_t k = destinations.size(); k-- > 1;)
+    if (destinations[k] == absolute_file.string() ||
+        std::find(destinations.begin() + 1, destinations.begin() + k, destinations[k]) !=
+            destinations.begin() + k)
+      destinations.erase(destinations.begin() + k);
+
   vector_flag = 1;
   size_vector = NUM_OUTPUTS;
   global_freq = nevery;
@@ -187,13 +213,35 @@ void FixAnnulusAve::init()
 {
   bins = dynamic_cast<ComputeAnnulusBin *>(modify->get_compute_by_id(compute_id));
   if (!bins) error->all(FLERR, "Fix annulus/ave: compute {} no longer exists", compute_id);
-  // A compute redefined under the same ID must keep the grid being averaged.
-  const annulus::GridSpec &now = bins->get_grid().spec(), &then = accumulator->grid().spec();
-  if (now.nr != then.nr || now.nz != then.nz || now.ntheta != then.ntheta ||
-      now.r_lo != then.r_lo || now.r_hi != then.r_hi || now.z_lo != then.z_lo ||
-      now.z_hi != then.z_hi || now.x0 != then.x0 || now.y0 != then.y0)
-    error->all(FLERR, "Fix annulus/ave: the grid of compute {} changed since the fix was defined",
-               compute_id);
+  // A compute redefined under the same ID must bin as the one being
+  // averaged: the same grid, sectors, weighting, diameter and group.
+  std::string changed =
+      annulus::grid_difference(accumulator->grid().spec(), bins->get_grid().spec());
+  auto add = [&](const std::string &what) { changed += (changed.empty() ? "" : "; ") + what; };
+  if (bins->overlap_weighting() != settings.overlap_weighting)
+    add(fmt::format("weighting {}, now {}", settings.overlap_weighting ? "overlap" : "centre",
+                    bins->overlap_weighting() ? "overlap" : "centre"));
+  if (bins->grain_diameter() != settings.diameter)
+    add(fmt::format("diameter {}, now {}", settings.diameter, bins->grain_diameter()));
+  if (bins->igroup != bins_group)
+    add(fmt::format("group {}, now {}", group->names[bins_group], group->names[bins->igroup]));
+  if (!changed.empty())
+    error->all(FLERR,
+               "Fix annulus/ave: compute {} was replaced by one that bins otherwise ({}) since "
+               "the fix was defined; define the fix again to average with it",
+               compute_id, changed);
+
+  // The files may have become unwritable since the last run (a directory
+  // removed): an error while there is nothing to lose, else the averages go
+  // to a fallback at once.
+  const std::string problem = on_first_rank(
+      comm->me == 0 ? annulus::field_files_problem(destinations[destination], modes()) : "");
+  if (!problem.empty()) {
+    if (accumulator->samples() == 0)
+      error->all(FLERR, "Fix annulus/ave: cannot write file '{}': {}", destinations[destination],
+                 problem);
+    write_files(problem);
+  }
 
   // Mean grain mass for the reduced units; the walls for Eq. (5).
   double local[2] = {0.0, 0.0}, total[2];
@@ -284,15 +332,54 @@ double FixAnnulusAve::current_time() const
 
 /* ---------------------------------------------------------------------- */
 
-void FixAnnulusAve::write_files()
+std::string FixAnnulusAve::on_first_rank(const std::string &text) const
+{
+  int size = comm->me == 0 ? static_cast<int>(text.size()) : 0;
+  MPI_Bcast(&size, 1, MPI_INT, 0, world);
+  std::string result = comm->me == 0 ? text : std::string(size, ' ');
+  if (size > 0) MPI_Bcast(result.data(), size, MPI_CHAR, 0, world);
+  return result;
+}
+
+/* ----------------------------------------------------------------------
+   Writes the whole set to the destination in use, or else to the first
+   fallback that takes it, moving there for good (and saying so). With
+   current_unwritable, the destination in use is known not to be writable.
+   Only when no destination takes the set are the averages lost: an error.
+------------------------------------------------------------------------- */
+
+void FixAnnulusAve::write_files(const std::string &current_unwritable)
 {
   settings.time = current_time();
   const annulus::FieldAnalysis &a = current_analysis();
-  if (comm->me != 0) return;
-  try {
-    annulus::write_field_files(path, *accumulator, a, settings);
-  } catch (std::exception &e) {
-    error->one(FLERR, "Fix annulus/ave: {}", e.what());
+  int first = destination;
+  std::string failures;
+  if (!current_unwritable.empty()) {
+    failures = fmt::format("cannot write {}: {}", destinations[first], current_unwritable);
+    ++first;
+  }
+  int written = -1;
+  if (comm->me == 0 && first < static_cast<int>(destinations.size())) {
+    const std::vector<std::string> tried(destinations.begin() + first, destinations.end());
+    const annulus::FieldFilesWritten outcome =
+        annulus::write_field_files_to_first(tried, *accumulator, a, settings);
+    if (outcome.index >= 0) written = first + outcome.index;
+    for (const std::string &failure : outcome.failures)
+      failures += (failures.empty() ? "" : "; ") + failure;
+  }
+  MPI_Bcast(&written, 1, MPI_INT, 0, world);
+  if (written < 0)
+    error->all(FLERR, "Fix annulus/ave: the averages of {} samples are lost: {}",
+               accumulator->samples(), failures);
+  if (written != destination) {
+    destination = written;
+    if (comm->me == 0)
+      error->warning(
+          FLERR,
+          "Fix annulus/ave: {}; the averages are written to {} instead (the whole "
+          "set: {}), and there from now on",
+          failures, destinations[destination],
+          utils::join_words(annulus::field_file_paths(destinations[destination], modes()), " "));
   }
 }
 

@@ -34,7 +34,13 @@ class FixAnnulusAve : public Fix {
 
  private:
   std::string compute_id, path;
+  // Where the set is written: FILE, then the fallbacks (the working
+  // directory, the system's temporary directory); `destination` is the one
+  // in use, never going back.
+  std::vector<std::string> destinations;
+  int destination;
   class ComputeAnnulusBin *bins;
+  int bins_group;    // the compute's group when the fix was defined
   std::unique_ptr<annulus::FieldAccumulator> accumulator;
   std::vector<double> sector_counts;    // summed over samples and ranks
   annulus::FieldFileSettings settings;
@@ -46,7 +52,9 @@ class FixAnnulusAve : public Fix {
   void sample();
   double current_time() const;
   const annulus::FieldAnalysis &current_analysis();
-  void write_files();
+  bool modes() const { return !sector_counts.empty(); }
+  std::string on_first_rank(const std::string &text) const;
+  void write_files(const std::string &current_unwritable = "");
 };
 
 }    // namespace LAMMPS_NS

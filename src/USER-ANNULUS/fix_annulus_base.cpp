@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 using namespace LAMMPS_NS;
 
@@ -47,11 +48,6 @@ enum BaseOutput {
 constexpr double kTallyErrorFraction = 0.02;
 constexpr double kEnergyScaleFraction = 0.01;
 constexpr bigint kDefaultEnergyCheckEvery = 1000;
-
-double simulation_time(const Update *update)
-{
-  return update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
-}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -59,10 +55,9 @@ double simulation_time(const Update *update)
 ------------------------------------------------------------------------- */
 
 FixAnnulusBase::FixAnnulusBase(LAMMPS *lmp, int narg, char **arg) :
-    FixAnnulusBoundary(lmp, narg, arg), time_origin(simulation_time(update)),
-    impact_speed_set(false), energy_check_every(kDefaultEnergyCheckEvery),
-    budget(kTallyErrorFraction, kEnergyScaleFraction), worst_energy_excess(0.0),
-    energy_warned(false), pair_energy_counted(false), grains_counted(0.0)
+    FixAnnulusBoundary(lmp, narg, arg), impact_speed_set(false),
+    energy_check_every(kDefaultEnergyCheckEvery), budget(kTallyErrorFraction, kEnergyScaleFraction),
+    worst_energy_excess(0.0), energy_warned(false), pair_energy_counted(false), grains_counted(0.0)
 {
   if (domain->zperiodic) error->all(FLERR, "Fix annulus/base cannot be used with a periodic z");
 
@@ -87,7 +82,9 @@ FixAnnulusBase::FixAnnulusBase(LAMMPS *lmp, int narg, char **arg) :
   const double frequency = positive_arg(narg, arg, iarg + 3, "drive frequency");
   iarg += 4;
 
-  double phase = 0.0, mean_height = 0.0;
+  // By default the drive's clock starts when the fix is defined.
+  double phase = 0.0, mean_height = 0.0, time_origin = simulation_time();
+  int time_origin_arg = -1;
   while (iarg < narg) {
     const std::string word = arg[iarg];
     if (word == "phase") {
@@ -96,6 +93,7 @@ FixAnnulusBase::FixAnnulusBase(LAMMPS *lmp, int narg, char **arg) :
       mean_height = numeric_arg(narg, arg, iarg + 1, "mean base height 'zero'");
     } else if (word == "time_origin") {
       time_origin = numeric_arg(narg, arg, iarg + 1, "time_origin");
+      time_origin_arg = iarg + 1;
     } else if (word == "impact_speed") {
       impact_speed = positive_arg(narg, arg, iarg + 1, "impact_speed");
       impact_speed_set = true;
@@ -107,7 +105,14 @@ FixAnnulusBase::FixAnnulusBase(LAMMPS *lmp, int narg, char **arg) :
     }
     iarg += 2;
   }
-  drive = annulus::BaseDrive(shape, amplitude, frequency, phase, mean_height);
+  // The phase is taken modulo 2 pi; a time origin too far from t = 0 for
+  // the drive's clock to resolve the period is refused.
+  try {
+    drive = annulus::BaseDrive(shape, amplitude, frequency, phase, mean_height, time_origin);
+  } catch (std::invalid_argument &e) {
+    error->all(FLERR, time_origin_arg >= 0 ? time_origin_arg : Error::NOPOINTER,
+               "Fix annulus/base: {}", e.what());
+  }
   if (!impact_speed_set) impact_speed = 2.0 * drive.peak_speed();
 
   add_surface("base", default_stiffness, default_restitution, 0.0);
@@ -117,17 +122,25 @@ FixAnnulusBase::FixAnnulusBase(LAMMPS *lmp, int narg, char **arg) :
 
 /* ---------------------------------------------------------------------- */
 
-int FixAnnulusBase::setmask()
-{
-  int mask = FixAnnulusBoundary::setmask();
-  if (energy_check_every > 0) mask |= FixConst::END_OF_STEP;
-  return mask;
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixAnnulusBase::init()
 {
+  // The box must hold the base's whole stroke: grains on the base follow it,
+  // and LAMMPS loses the atoms that leave a fixed boundary.
+  const double lowest = drive.mean_height() - std::fabs(drive.amplitude());
+  const double highest = drive.mean_height() + std::fabs(drive.amplitude());
+  if (domain->boundary[2][0] == 1 && lowest < domain->boxlo[2])
+    error->all(FLERR,
+               "Fix annulus/base: the base's lowest position z0 - A = {} is below the bottom of "
+               "the box at z = {}: the grains on it would leave the box (LAMMPS's 'Lost "
+               "atoms'); extend the box below it or make the lower z boundary shrink-wrapped "
+               "(boundary ... m)",
+               lowest, domain->boxlo[2]);
+  if (domain->boundary[2][1] == 1 && highest >= domain->boxhi[2])
+    error->all(FLERR,
+               "Fix annulus/base: the base's highest position z0 + A = {} is not below the top "
+               "of the box at z = {}: the grains on it would leave the box (LAMMPS's 'Lost "
+               "atoms'); extend the box above it or make the upper z boundary shrink-wrapped",
+               highest, domain->boxhi[2]);
   FixAnnulusBoundary::init();
   if (energy_check_every == 0) return;
   // The elastic energy of grain-grain contacts is counted for pair_style
@@ -155,6 +168,14 @@ void FixAnnulusBase::init()
 
 void FixAnnulusBase::setup(int vflag)
 {
+  // The drive's clock must resolve the period over the whole run.
+  const double end_time =
+      simulation_time() +
+      static_cast<double>(std::max<bigint>(update->laststep - update->ntimestep, 0)) * update->dt;
+  for (double t : {simulation_time(), end_time}) {
+    const std::string problem = drive.clock_problem(t);
+    if (!problem.empty()) error->all(FLERR, "Fix annulus/base: {}", problem);
+  }
   FixAnnulusBoundary::setup(vflag);
   // The budget starts at the end of the run's first step, when every
   // boundary fix has evaluated its contacts (setup order is fix order).
@@ -165,17 +186,10 @@ void FixAnnulusBase::setup(int vflag)
 
 /* ---------------------------------------------------------------------- */
 
-double FixAnnulusBase::drive_time() const
-{
-  return simulation_time(update) - time_origin;
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixAnnulusBase::post_force(int /*vflag*/)
 {
-  begin_contacts();
-  const double t = drive_time();
+  const std::vector<int> &list = begin_contacts();
+  const double t = simulation_time();
   const double base_height = drive.position(t);
   const double base_velocity[3] = {0.0, 0.0, drive.velocity(t)};
 
@@ -183,7 +197,7 @@ void FixAnnulusBase::post_force(int /*vflag*/)
   const double *radius = atom->radius;
   Surface &base = surfaces[0];
 
-  for (int i : contact_candidates()) {
+  for (int i : list) {
     const double gap = x[i][2] - base_height;
     if (gap >= radius[i]) {
       if (touched_last_step(base, i)) {
@@ -308,7 +322,8 @@ FixAnnulusBase::SceneEnergy FixAnnulusBase::scene_energy()
 
 void FixAnnulusBase::end_of_step()
 {
-  if (!pair_energy_counted) return;
+  FixAnnulusBoundary::end_of_step();
+  if (energy_check_every == 0 || !pair_energy_counted) return;
   const bigint since = update->ntimestep - update->beginstep;
   if (budget.started() && since % energy_check_every != 0) return;
   const double grains_before = grains_counted;
@@ -357,9 +372,9 @@ double FixAnnulusBase::compute_vector(int n)
 {
   switch (n) {
   case POSITION:
-    return drive.position(drive_time());
+    return drive.position(simulation_time());
   case VELOCITY:
-    return drive.velocity(drive_time());
+    return drive.velocity(simulation_time());
   case WORK:
     return totals(0).work;
   case DISSIPATED:
@@ -385,10 +400,21 @@ double FixAnnulusBase::compute_vector(int n)
 
 std::vector<double> FixAnnulusBase::restart_extra_values() const
 {
-  return {time_origin};
+  return {drive.time_origin()};
 }
 
 void FixAnnulusBase::read_restart_extra(const double *values)
 {
-  time_origin = values[0];
+  try {
+    drive = drive.with_time_origin(values[0]);
+  } catch (std::invalid_argument &e) {
+    error->all(FLERR, "Fix annulus/base: restart file: {}", e.what());
+  }
+}
+
+std::string FixAnnulusBase::geometry_description() const
+{
+  return fmt::format("base {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}",
+                     annulus::drive_shape_name(drive.shape()), drive.amplitude(), drive.frequency(),
+                     drive.phase(), drive.mean_height(), drive.time_origin());
 }

@@ -23,7 +23,6 @@ namespace LAMMPS_NS {
 class FixAnnulusBase : public FixAnnulusBoundary {
  public:
   FixAnnulusBase(class LAMMPS *, int, char **);
-  int setmask() override;
   void init() override;
   void setup(int) override;
   void post_force(int) override;
@@ -36,10 +35,10 @@ class FixAnnulusBase : public FixAnnulusBoundary {
   bool may_touch(int i, double margin) const override;
   std::vector<double> restart_extra_values() const override;
   void read_restart_extra(const double *values) override;
+  std::string geometry_description() const override;
 
  private:
-  annulus::BaseDrive drive;
-  double time_origin;    // simulation time at which the drive's clock reads 0
+  annulus::BaseDrive drive;    // with its time origin (the clock's zero)
   bool impact_speed_set;
 
   // Energy check every energy_check_every steps (0: none), see
@@ -51,7 +50,6 @@ class FixAnnulusBase : public FixAnnulusBoundary {
   bool pair_energy_counted;    // pair_style granular with Hooke or Hertz normal models
   double grains_counted;       // in the group at the last energy evaluation
 
-  double drive_time() const;
   // The energy of the scene and what its boundaries supplied, summed over
   // ranks (collective).
   struct SceneEnergy {

@@ -16,6 +16,9 @@
 
 #include "contact_maps.h"
 
+#include "update.h"
+
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,6 +35,7 @@ class FixAnnulusBoundary : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void end_of_step() override;
   void post_force_respa(int, int, int) override;
   void reset_dt() override;
   double compute_scalar() override;
@@ -90,14 +94,15 @@ class FixAnnulusBoundary : public Fix {
   Surface &add_surface(const std::string &name, double stiffness, double restitution,
                        double curvature_radius);
 
-  // Resets the per-step tallies; call at the start of post_force().
-  void begin_contacts();
-  // Local atoms of the group that may touch a surface before the next
-  // reneighboring: LAMMPS rebuilds its lists before any atom has moved half
-  // the skin, so an atom farther than the skin from every surface at the last
-  // rebuild cannot touch one now. Rebuilt when LAMMPS reneighbors; every step
-  // when its neighbor settings give no such bound.
-  const std::vector<int> &contact_candidates();
+  // Call at the start of post_force(): resets the per-step tallies and
+  // returns the local atoms of the group that may touch a surface before the
+  // next reneighboring (LAMMPS rebuilds its lists before any atom has moved
+  // half the skin, so an atom farther than the skin from every surface at
+  // the last rebuild cannot touch one now; rebuilt when LAMMPS reneighbors,
+  // every step when its neighbor settings give no such bound). At the setup
+  // of a run it re-applies the force of the last step to the atoms whose
+  // state is the one that step left (see run_boundary_replay()).
+  const std::vector<int> &begin_contacts();
   // True when local atom i is within `margin` of touching a surface of the
   // fix (or has crossed one), wherever the surfaces move before the next
   // reneighboring.
@@ -135,6 +140,13 @@ class FixAnnulusBoundary : public Fix {
   // Extra global restart values of the derived fix, written after the tallies.
   virtual std::vector<double> restart_extra_values() const { return {}; }
   virtual void read_restart_extra(const double * /*values*/) {}
+  // The derived fix's geometry (surface positions, drive), as text: with the
+  // contact model it tells whether the forces stored in a restart file are
+  // those this fix would apply.
+  virtual std::string geometry_description() const = 0;
+
+  // Simulation time of the current timestep.
+  double simulation_time() const;
 
   // Smallest contact duration on a surface, for the stability check.
   double contact_time(const Surface &surface, double min_mass, double min_radius) const;
@@ -154,17 +166,52 @@ class FixAnnulusBoundary : public Fix {
   // the last slot, the damping prefactor of the last step's contact (0 when
   // there was none), which times the damping of a contact's first and last
   // step.
-  int size_history;    // model history + 1
-  int memory_slot;     // index of that last slot
+  //
+  // A run's setup re-evaluates the forces, with the full-step velocity and
+  // without the last step's contact timing: to make a run boundary invisible
+  // to the contacts (the same physics as "run N pre no"), each block also
+  // keeps the force and torque the surface applied at the last step, and
+  // per atom the fix keeps the state that step left (position, velocity,
+  // angular velocity, time). At setup, an atom whose state is unchanged gets
+  // the same force again; any other atom is evaluated afresh, with its
+  // velocity taken as the end-of-step one it is.
+  int size_history;              // per atom and surface: model history + 7
+  int memory_slot;               // the damping prefactor of the last step's contact
+  int force_slot;                // 3 values: force applied at the last step
+  int torque_slot;               // 3 values: torque applied at the last step
+  double **last_state;           // per atom: x, v, omega (9), time, valid flag
+  std::vector<char> replayed;    // at setup: local atom i got its last force again
   std::vector<Totals> cached_totals;
   bigint totals_step;
   bool totals_valid;
   bool history_callbacks;
+  bool order_warned;
+  // The layout of the contact history in the restart file being read (see
+  // restart() and unpack_restart()).
+  struct RestartLayout {
+    bool known = false;         // a restart with a layout was read
+    bool old_format = false;    // written before the layout was stored
+    int size_block = 0;         // values per atom and surface in the file
+    int memory_slot = 0;        // in the file's block
+    bool forces = false;        // the file's blocks hold the last forces, and they apply
+    // Ranges copied from the file's block into ours: (from, to, count).
+    std::vector<std::array<int, 3>> copies;
+  };
+  RestartLayout restart_layout;
   std::vector<int> candidates;
-  bigint candidates_step;    // when the candidates were found, -1 for never
-  int candidates_nlocal;
+  bigint candidates_step = -1;    // when the candidates were found, -1 for never
+  int candidates_nlocal = 0;
 
   void parse_granular_model(int narg, char **arg);
+  const std::vector<int> &contact_candidates();
+  // Warns (once) of a fix defined after this one that adds forces.
+  void warn_of_later_force_fixes();
+  // The contact-history layout of the fix's model and a fingerprint of the
+  // model and geometry, as written to restart files.
+  std::vector<double> restart_layout_values() const;
+  double restart_fingerprint() const;
+  bool replaying(int i) const { return update->setupflag && replayed[i]; }
+  void apply_force(Surface &surface, int i, const double force[3], const double torque[3]);
 };
 
 }    // namespace LAMMPS_NS

@@ -154,6 +154,29 @@ void FixAnnulusWall::init()
                "Fix annulus/wall: the annulus ({} to {}) is narrower than a grain of radius {}",
                geometry.inner_radius(), geometry.outer_radius(), max_radius);
 
+  // The box must hold the outer wall and the lid: LAMMPS loses the grains
+  // along them that leave a fixed boundary.
+  const double axis[2] = {geometry.x0(), geometry.y0()};
+  for (int d = 0; d < 2; d++) {
+    const double reach[2] = {axis[d] - geometry.outer_radius(), axis[d] + geometry.outer_radius()};
+    const bool outside[2] = {domain->boundary[d][0] == 1 && reach[0] < domain->boxlo[d],
+                             domain->boundary[d][1] == 1 && reach[1] > domain->boxhi[d]};
+    for (int side = 0; side < 2; side++)
+      if (outside[side])
+        error->all(FLERR,
+                   "Fix annulus/wall: the outer wall (radius {} about the axis at ({}, {})) "
+                   "reaches {} = {}, outside the box ({} to {}): the grains along it would leave "
+                   "the box (LAMMPS's 'Lost atoms'); enlarge the box or move the axis",
+                   geometry.outer_radius(), axis[0], axis[1], d == 0 ? "x" : "y", reach[side],
+                   domain->boxlo[d], domain->boxhi[d]);
+  }
+  if (lid_index >= 0 && domain->boundary[2][1] == 1 && lid_height > domain->boxhi[2])
+    error->all(FLERR,
+               "Fix annulus/wall: the lid at z = {} is above the top of the box at z = {}: the "
+               "grains under it would leave the box (LAMMPS's 'Lost atoms'); lower the lid or "
+               "raise the box",
+               lid_height, domain->boxhi[2]);
+
   FixAnnulusBoundary::init();
 }
 
@@ -183,12 +206,12 @@ void FixAnnulusWall::contact_with_wall(Wall wall, int surface_index, int i)
 
 void FixAnnulusWall::post_force(int /*vflag*/)
 {
-  begin_contacts();
+  const std::vector<int> &list = begin_contacts();
   double **x = atom->x;
   const double *radius = atom->radius;
   const double at_rest[3] = {0.0, 0.0, 0.0};
 
-  for (int i : contact_candidates()) {
+  for (int i : list) {
     const double rsq = geometry.radial_distance_squared(x[i][0], x[i][1]);
     if (inner_index >= 0 && (geometry.touches(Wall::Inner, rsq, radius[i]) ||
                              touched_last_step(surfaces[inner_index], i)))
@@ -211,6 +234,15 @@ void FixAnnulusWall::post_force(int /*vflag*/)
       }
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string FixAnnulusWall::geometry_description() const
+{
+  return fmt::format("walls {:.17g} {:.17g} axis {:.17g} {:.17g} lid {} {:.17g}",
+                     geometry.inner_radius(), geometry.outer_radius(), geometry.x0(), geometry.y0(),
+                     lid_index >= 0 ? 1 : 0, lid_height);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -32,6 +32,7 @@ class FixAnnulusWall : public FixAnnulusBoundary {
 
  protected:
   bool may_touch(int i, double margin) const override;
+  std::string geometry_description() const override;
 
  private:
   annulus::AnnulusGeometry geometry;

@@ -30,8 +30,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using annulus::CylindricalGrid;
@@ -481,4 +484,96 @@ TEST(GaussLegendre, ExactUpToDegreeTwoNMinusOne)
       }
     }
   }
+}
+
+// ---------------------------------------------------------------------------
+// Bin counts from widths (issue 15, item 11): one rule for every user of the
+// grid, which refuses widths that give more bins than allowed (or than an int
+// holds) with a message naming the width, instead of overflowing to one bin.
+
+namespace {
+
+std::string bin_count_error(double lo, double hi, double width, long max_bins = annulus::kMaxBins)
+{
+  try {
+    annulus::bin_count(lo, hi, width, max_bins);
+  } catch (const std::invalid_argument &e) {
+    return e.what();
+  }
+  return "";
+}
+
+}    // namespace
+
+TEST(BinCount, RoundsTheRangeToWholeBins)
+{
+  EXPECT_EQ(annulus::bin_count(0.0175, 0.0725, 0.005), 11);
+  EXPECT_EQ(annulus::bin_count(0.0, 2.5, 1.0), 3);    // 2.5 rounds up, as std::lround
+  EXPECT_EQ(annulus::bin_count(0.0, 0.05, 0.0025), 20);
+  EXPECT_EQ(annulus::bin_count(0.0, 1.0, 1.0e30), 1);           // at least one bin
+  EXPECT_EQ(annulus::bin_count(0.0, 1.0, 1.0e-7), 10000000);    // exactly the maximum
+}
+
+TEST(BinCount, RefusesWidthsThatGiveTooManyBins)
+{
+  // issue 15, item 11: `bin 1e-30 1 box` gave one radial bin silently.
+  const std::string tiny = bin_count_error(0.0175, 0.0725, 1e-30);
+  EXPECT_EQ(tiny, "width 1e-30 gives 5.5e+28 bins over 0.055, more than the 10000000 allowed");
+  EXPECT_NE(bin_count_error(0.0, 1.0, 0.99e-7), "");      // one more than allowed
+  EXPECT_NE(bin_count_error(0.0, 1.0, 1e-3, 999), "");    // a stated maximum
+  EXPECT_EQ(annulus::bin_count(0.0, 1.0, 1e-3, 1000), 1000);
+  // A maximum beyond int is capped at int: the count always fits.
+  const std::string huge = bin_count_error(0.0, 1.0, 1e-10, std::numeric_limits<long>::max());
+  EXPECT_NE(huge.find("more than the 2147483647 allowed"), std::string::npos) << huge;
+  EXPECT_NE(bin_count_error(0.0, 1.0e300, 1e-300), "");    // the ratio overflows to inf
+}
+
+TEST(BinCount, RefusesBadWidthsAndRanges)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(bin_count_error(0.0, 1.0, 0.0), "width 0 must be a finite number > 0");
+  EXPECT_EQ(bin_count_error(0.0, 1.0, -0.5), "width -0.5 must be a finite number > 0");
+  EXPECT_EQ(bin_count_error(0.0, 1.0, nan), "width nan must be a finite number > 0");
+  EXPECT_EQ(bin_count_error(0.0, 1.0, inf), "width inf must be a finite number > 0");
+  EXPECT_NE(bin_count_error(1.0, 1.0, 0.1).find("is empty or not finite"), std::string::npos);
+  EXPECT_NE(bin_count_error(1.0, 0.0, 0.1), "");
+  EXPECT_NE(bin_count_error(0.0, inf, 0.1), "");
+  EXPECT_NE(bin_count_error(nan, 1.0, 0.1), "");
+}
+
+TEST(BinCount, GridsRefuseMoreBinsThanAllowed)
+{
+  // issue 15, item 11: nr x nz beyond the maximum (and beyond int, where
+  // nbins() would overflow) is refused by the grid itself.
+  GridSpec spec;
+  spec.nr = 4000;
+  spec.nz = 4000;
+  try {
+    CylindricalGrid grid(spec);
+    FAIL() << "a grid of 16000000 bins was made";
+  } catch (const std::invalid_argument &e) {
+    EXPECT_EQ(std::string(e.what()), "4000 x 4000 = 16000000 bins, more than the 10000000 allowed");
+  }
+  spec.nr = spec.nz = 46341;    // nr * nz > INT_MAX
+  EXPECT_THROW(CylindricalGrid{spec}, std::invalid_argument);
+  spec.nr = 10000;
+  spec.nz = 1000;
+  EXPECT_NO_THROW(CylindricalGrid{spec});
+  spec.z_hi = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(CylindricalGrid{spec}, std::invalid_argument);
+}
+
+TEST(GridDifference, NamesWhatChanged)
+{
+  // issue 15, item 16: what fix annulus/ave reports of a replaced compute.
+  GridSpec a;
+  a.nr = 11;
+  a.nz = 10;
+  EXPECT_EQ(annulus::grid_difference(a, a), "");
+  GridSpec b = a;
+  b.nr = 22;
+  b.ntheta = 8;
+  b.x0 = 0.5;
+  EXPECT_EQ(annulus::grid_difference(a, b), "nr 11, now 22; sectors 1, now 8; axis x0 0, now 0.5");
 }

@@ -386,3 +386,51 @@ TEST(ContactMaps, HertzRestitutionIsSpeedIndependentInPhysicalUnits)
     }
   }
 }
+
+// Issue 15, item 14: strongly damped Hertz contacts (e -> 0) last ever longer
+// in scaled units; the integration stopped at s = 200 (e below about 5e-9)
+// and gave an infinite contact time, which made the fixes skip their
+// timestep check. The step now grows with s past s = 8. Reference: the same
+// equation by RK4 with the fixed step 1e-4 (its error at these durations is
+// far below the tolerance, 1e-4 relative).
+TEST(ContactMaps, StronglyDampedHertzContactsAreFollowedToTheirEnd)
+{
+  auto fixed_step_time = [](double alpha) {
+    const double h = 1.0e-4;
+    auto accel = [alpha](double x, double v) {
+      return x <= 0.0 ? 0.0 : -x * std::sqrt(x) - alpha * std::sqrt(std::sqrt(x)) * v;
+    };
+    double x = 0.0, v = 1.0, t = 0.0;
+    for (long step = 0; step < 100000000L; ++step) {
+      const double k1x = v, k1v = accel(x, v);
+      const double k2x = v + 0.5 * h * k1v, k2v = accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+      const double k3x = v + 0.5 * h * k2v, k3v = accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+      const double k4x = v + h * k3v, k4v = accel(x + h * k3x, v + h * k3v);
+      const double xn = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+      const double vn = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+      if (step > 0 && xn <= 0.0) return t + h * x / (x - xn);
+      x = xn;
+      v = vn;
+      t += h;
+    }
+    return HUGE_VAL;
+  };
+  for (double e : {0.01, 1e-6, 1e-9}) {
+    const double alpha = annulus::damping_coefficient_from_restitution(NormalLaw::Hertz, e);
+    const double s = annulus::integrate_hertz_impact(alpha).contact_time;
+    const double reference = fixed_step_time(alpha);
+    EXPECT_NEAR(s, reference, 1e-4 * reference) << "e " << e;
+  }
+  // Far beyond, still finite and growing as e falls.
+  double last = 0.0;
+  for (double e : {1e-6, 1e-9, 1e-12, 1e-15}) {
+    const double t_c = annulus::hertz_contact_time(kHertzK, kMass, 0.3, e);
+    EXPECT_TRUE(std::isfinite(t_c)) << "e " << e;
+    EXPECT_GT(t_c, last) << "e " << e;
+    last = t_c;
+  }
+  EXPECT_GT(annulus::integrate_hertz_impact(
+                annulus::damping_coefficient_from_restitution(NormalLaw::Hertz, 1e-15))
+                .contact_time,
+            3000.0);
+}

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -428,4 +430,115 @@ TEST(Drive, MeanAbsoluteSpeedOverAPeriod)
   const double a_sine = 4.0 * kA * kF * kPi / (2.0 * omega);
   EXPECT_NEAR(mean_abs_speed(BaseDrive(DriveShape::Sine, a_sine, kF)),
               mean_abs_speed(BaseDrive(DriveShape::Sawtooth, kA, kF)), sine_tol + 1e-12 * kA * kF);
+}
+
+// Issue 15, item 12: the phase is reduced modulo a cycle on input, so that a
+// phase p + 2 pi k gives the drive of p, however large k: before, the clock
+// f t + phase / (2 pi) lost its fraction once the phase passed about 1e10
+// rad (the reference engine then stopped with a misleading error, and looped
+// forever from about 6e16 rad) and froze the base at its mean height, still
+// with a velocity, from 1e16 rad on.
+TEST(Drive, PhaseIsReducedModuloACycle)
+{
+  for (DriveShape shape : kShapes) {
+    for (double p : {0.0, 0.3, 2.2, 6.0}) {
+      const BaseDrive d(shape, kA, kF, p, 0.001);
+      EXPECT_EQ(d.phase(), p) << "a phase in [0, 2 pi) is kept as given";
+      for (double k : {1.0, -1.0, 7.0, -3.0, 1000.0, 1.0e6, -1.0e9, 1.0e12}) {
+        const double shifted = p + kTwoPi * k;
+        const BaseDrive s(shape, kA, kF, shifted, 0.001);
+        EXPECT_GE(s.phase(), 0.0);
+        EXPECT_LT(s.phase(), kTwoPi);
+        // The given phase is known to half an ulp; its reduction adds k times
+        // the rounding of 2 pi (2.5e-16) and one more rounding.
+        const double phase_error = 2.0 * std::nextafter(std::fabs(shifted), HUGE_VAL) -
+                                   2.0 * std::fabs(shifted) + std::fabs(k) * 2.5e-16 +
+                                   4.0 * DBL_EPSILON * kTwoPi;
+        for (double t : {0.0, 1.7e-3, 0.0123, -0.0071}) {
+          // Away from the kinks, by more than the phase's uncertainty.
+          if (distance_to_kink(shape, fraction(d, t)) < 1e-9 + phase_error) continue;
+          const double tol =
+              2.0 * position_rounding(d, t) + d.peak_speed() / (kTwoPi * kF) * phase_error;
+          EXPECT_NEAR(s.position(t), d.position(t), tol)
+              << annulus::drive_shape_name(shape) << " p " << p << " k " << k << " t " << t;
+          EXPECT_NEAR(s.velocity(t), d.velocity(t), kTwoPi * kF * tol)
+              << annulus::drive_shape_name(shape) << " p " << p << " k " << k << " t " << t;
+        }
+      }
+    }
+    // Phases far beyond any resolution of a cycle (6e16, 1e300 rad) still
+    // give a moving base: over one period it spans [-A, A] and its velocity
+    // is the slope of its position.
+    for (double huge : {6.0e16, -6.0e16, 1.0e300}) {
+      const BaseDrive h(shape, kA, kF, huge);
+      EXPECT_GE(h.phase(), 0.0);
+      EXPECT_LT(h.phase(), kTwoPi);
+      double lowest = HUGE_VAL, highest = -HUGE_VAL;
+      for (int i = 0; i < 1000; ++i) {
+        const double z = h.position(i / (1000.0 * kF));
+        lowest = std::min(lowest, z);
+        highest = std::max(highest, z);
+      }
+      EXPECT_NEAR(highest, kA, 1e-2 * kA) << annulus::drive_shape_name(shape) << " " << huge;
+      EXPECT_NEAR(lowest, -kA, 1e-2 * kA) << annulus::drive_shape_name(shape) << " " << huge;
+      const double t = 0.0037, h_step = 1.0e-4 / kF;
+      if (distance_to_kink(shape, h.phase() / kTwoPi + kF * t) > 4.0 * h_step * kF) {
+        const double slope = (h.position(t + h_step) - h.position(t - h_step)) / (2.0 * h_step);
+        EXPECT_NEAR(h.velocity(t), slope, 1e-3 * h.peak_speed())
+            << annulus::drive_shape_name(shape) << " " << huge;
+      }
+    }
+  }
+  // A non-finite phase stays non-finite, for the callers' own checks.
+  EXPECT_TRUE(std::isnan(BaseDrive(DriveShape::Sine, kA, kF, HUGE_VAL).phase()));
+  EXPECT_TRUE(std::isnan(BaseDrive(DriveShape::Sine, kA, kF, std::nan("")).phase()));
+}
+
+// Issue 15, item 12: the time origin t0 shifts the drive's clock, f (t - t0);
+// one so far from t = 0 that the clock cannot resolve the period any more
+// (beyond 2^22 periods, where a double resolves 2^-30 of a period) is refused
+// with a message naming the value: before, LAMMPS's time_origin 1e300 froze
+// the base at its mean height while it still imparted its velocity.
+TEST(Drive, TimeOriginShiftsTheClockAndIsRefusedWhenUnresolved)
+{
+  for (DriveShape shape : kShapes) {
+    const BaseDrive d(shape, kDyA, kDyF, 0.5, 0.01);
+    const BaseDrive shifted(shape, kDyA, kDyF, 0.5, 0.01, 0.375);
+    EXPECT_EQ(shifted.time_origin(), 0.375);
+    EXPECT_EQ(d.with_time_origin(0.375).time_origin(), 0.375);
+    for (double t : {0.0, 0.0625, 0.3125, -0.1875}) {    // dyadic: t + t0 - t0 == t
+      EXPECT_EQ(shifted.position(t + 0.375), d.position(t));
+      EXPECT_EQ(shifted.velocity(t + 0.375), d.velocity(t));
+    }
+  }
+  // The largest accepted origin and the clock at times near it.
+  const double limit = BaseDrive::kMaxClockPeriods / kDyF;
+  EXPECT_NO_THROW(BaseDrive(DriveShape::Sawtooth, kDyA, kDyF, 0.0, 0.0, limit));
+  EXPECT_NO_THROW(BaseDrive(DriveShape::Sawtooth, kDyA, kDyF, 0.0, 0.0, -limit));
+  EXPECT_EQ(BaseDrive::time_origin_problem(kDyF, limit), "");
+  for (double t0 : {1.0e300, -1.0e300, 2.0 * limit, 1.0e7}) {
+    const std::string problem = BaseDrive::time_origin_problem(kDyF, t0);
+    char value[64];
+    std::snprintf(value, sizeof(value), "%.15g", t0);
+    EXPECT_NE(problem.find(std::string("time origin ") + value), std::string::npos) << problem;
+    EXPECT_NE(problem.find("periods"), std::string::npos) << problem;
+    try {
+      BaseDrive(DriveShape::Sine, kA, kF, 0.0, 0.0, t0);
+      ADD_FAILURE() << "time origin " << t0 << " accepted";
+    } catch (const std::invalid_argument &e) {
+      EXPECT_NE(std::string(e.what()).find(value), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(BaseDrive().with_time_origin(t0 * 1e3), std::invalid_argument);
+  }
+  for (double t0 : {HUGE_VAL, -HUGE_VAL, std::nan("")})
+    EXPECT_THROW(BaseDrive(DriveShape::Sine, kA, kF, 0.0, 0.0, t0), std::invalid_argument);
+
+  // clock_problem: the clock at a time t, f |t - t0|, against the same bound.
+  const BaseDrive origin(DriveShape::Ramp, kA, kF, 0.0, 0.0, 10.0);
+  EXPECT_EQ(origin.clock_problem(10.0), "");
+  EXPECT_EQ(origin.clock_problem(10.0 + 0.99 * BaseDrive::kMaxClockPeriods / kF), "");
+  const std::string late = origin.clock_problem(1.0e6);
+  EXPECT_NE(late.find("1000000"), std::string::npos) << late;
+  EXPECT_NE(late.find("time origin 10"), std::string::npos) << late;
+  EXPECT_NE(origin.clock_problem(std::nan("")), "");
 }

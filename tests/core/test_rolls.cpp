@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +31,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <sys/stat.h>
+#include <thread>
 #include <vector>
 
 using annulus::analyse_rolls;
@@ -1062,4 +1065,202 @@ TEST(FieldFiles, ReadBackGivesTheSameAnalysis)
   }
   std::filesystem::remove(path + ".blocks");
   EXPECT_THROW(annulus::read_field_window(path), std::runtime_error);
+}
+
+namespace {
+
+// A small written set: an accumulator of `blocks` blocks and its analysis.
+struct WrittenSet {
+  annulus::FieldAccumulator acc;
+  annulus::FieldFileSettings settings;
+  annulus::FieldAnalysis analysis;
+};
+
+WrittenSet small_set(int blocks, double time, int seed = 3)
+{
+  const CylindricalGrid grid = make_grid(12, 10);
+  std::mt19937_64 rng(seed);
+  WrittenSet set{accumulate(grid, jz_of(grid, single_roll(kA)), blocks, kSigma, rng), {}, {}};
+  set.settings.source = "test";
+  set.settings.diameter = 1.0;
+  set.settings.time = time;
+  set.settings.criterion.wall_band = 1.5;
+  set.analysis = annulus::analyse_fields(set.acc, set.settings, {});
+  return set;
+}
+
+void write_set(const std::string &path, const WrittenSet &set)
+{
+  annulus::write_field_files(path, set.acc, set.analysis, set.settings);
+}
+
+std::string header_line(const std::string &path, const char *key)
+{
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0) return line;
+  return "";
+}
+
+int directory_entries(const std::string &dir)
+{
+  int n = 0;
+  for ([[maybe_unused]] const auto &e : std::filesystem::directory_iterator(dir)) ++n;
+  return n;
+}
+
+}    // namespace
+
+TEST(FieldFiles, MixedSetIsRefusedNamingBothFilesAndValues)
+{
+  // issue 15, item 4: after a kill, FILE and FILE.blocks may come from
+  // different writings; the reader must tell, from the '# time:' and
+  // '# samples:' lines every file has.
+  const std::string dir = temporary_directory("mixed"), path = dir + "/fields.txt";
+  write_set(path, small_set(20, 10.0));
+  std::filesystem::copy_file(path + ".blocks", dir + "/old.blocks");
+  write_set(path, small_set(30, 15.0));
+  EXPECT_NO_THROW(annulus::read_field_window(path));
+  std::filesystem::copy_file(dir + "/old.blocks", path + ".blocks",
+                             std::filesystem::copy_options::overwrite_existing);
+  try {
+    annulus::read_field_window(path);
+    FAIL() << "a FILE.blocks of another writing was read";
+  } catch (const std::runtime_error &e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path + ".blocks: not from the same writing as " + path +
+                             ": time: '10' here, '15' in " + path,
+                         0),
+              0u)
+        << what;
+  }
+  // The same time but other samples (two writers of one FILE).
+  WrittenSet other = small_set(20, 15.0);
+  write_set(dir + "/other.txt", other);
+  std::filesystem::copy_file(dir + "/other.txt.blocks", path + ".blocks",
+                             std::filesystem::copy_options::overwrite_existing);
+  try {
+    annulus::read_field_window(path);
+    FAIL() << "a FILE.blocks of other samples was read";
+  } catch (const std::runtime_error &e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("samples: '20 blocks: 20"), std::string::npos) << what;
+    EXPECT_NE(what.find("'30 blocks: 30"), std::string::npos) << what;
+  }
+}
+
+TEST(FieldFiles, FailedWritingLeavesTheWholeOldSet)
+{
+  // issue 15, items 3 and 4: a writing that fails on its third file (here
+  // FILE.r turned into a directory) replaces none: FILE and FILE.z stay
+  // those of the old set, and no temporary is left.
+  const std::string dir = temporary_directory("failed-writing"), path = dir + "/fields.txt";
+  write_set(path, small_set(20, 10.0));
+  const std::string old_time = header_line(path, "# time:");
+  std::filesystem::remove(path + ".r");
+  std::filesystem::create_directory(path + ".r");
+  const int before = directory_entries(dir);
+  try {
+    write_set(path, small_set(30, 15.0));
+    FAIL() << "the set was written with FILE.r a directory";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find(path + ".r is a directory"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(header_line(path, "# time:"), old_time);
+  EXPECT_EQ(header_line(path + ".z", "# time:"), old_time);
+  EXPECT_EQ(header_line(path + ".blocks", "# time:"), old_time);
+  EXPECT_EQ(directory_entries(dir), before);    // no temporaries
+  EXPECT_NO_THROW(annulus::read_field_window(path));
+  // The check made before a run finds the same problem.
+  EXPECT_EQ(annulus::field_files_problem(path, false), path + ".r: " + path + ".r is a directory");
+  EXPECT_EQ(annulus::field_files_problem(dir + "/new.txt", true), "");
+  EXPECT_EQ(annulus::field_file_paths(dir + "/f", true),
+            (std::vector<std::string>{dir + "/f", dir + "/f.z", dir + "/f.r", dir + "/f.modes",
+                                      dir + "/f.rolls", dir + "/f.blocks"}));
+  EXPECT_EQ(annulus::field_file_paths("/dev/null", true), std::vector<std::string>{"/dev/null"});
+}
+
+TEST(FieldFiles, FallbackTakesTheWholeSetWhenFileCannotBeWritten)
+{
+  // issue 15, item 3: the set goes to the first path that takes it, whole.
+  const std::string dir = temporary_directory("fallback");
+  const WrittenSet set = small_set(20, 10.0);
+  const std::vector<std::string> paths = {dir + "/gone/fields.txt", "/dev/full",
+                                          dir + "/fallback.txt", dir + "/second.txt"};
+  const annulus::FieldFilesWritten out =
+      annulus::write_field_files_to_first(paths, set.acc, set.analysis, set.settings);
+  EXPECT_EQ(out.index, 2);
+  ASSERT_EQ(out.failures.size(), 2u);
+  EXPECT_NE(out.failures[0].find(dir + "/gone: No such file or directory"), std::string::npos)
+      << out.failures[0];
+  EXPECT_EQ(out.failures[1], "cannot write /dev/full: No space left on device");
+  for (const std::string &file : annulus::field_file_paths(dir + "/fallback.txt", false))
+    EXPECT_EQ(header_line(file, "# time:"), "# time: 10") << file;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/second.txt"));
+  EXPECT_NO_THROW(annulus::read_field_window(dir + "/fallback.txt"));
+  // None takes it: every reason is given.
+  const annulus::FieldFilesWritten none = annulus::write_field_files_to_first(
+      {"", dir, "/dev/full"}, set.acc, set.analysis, set.settings);
+  EXPECT_EQ(none.index, -1);
+  ASSERT_EQ(none.failures.size(), 3u);
+  EXPECT_EQ(none.failures[0], "cannot write : an empty file name");
+  EXPECT_EQ(none.failures[1], "cannot write " + dir + ": " + dir + " is a directory");
+}
+
+TEST(FieldFiles, DevicesAndFifosTakeTheWholeSetInOneOpening)
+{
+  // issue 15, item 3: /dev/null stays a character device and gets no
+  // companions in /dev; a FIFO's reader gets every file of the set in turn
+  // from one opening (a reader such as `cat` ends at the first close).
+  const WrittenSet set = small_set(20, 10.0);
+  write_set("/dev/null", set);
+  struct stat st;
+  ASSERT_EQ(stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_FALSE(std::filesystem::exists("/dev/null.z"));
+  EXPECT_THROW(write_set("/dev/full", set), std::runtime_error);
+
+  const std::string dir = temporary_directory("fifo-set"), fifo = dir + "/fields.fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::vector<std::string> headers;
+  std::thread reader([&] {
+    std::ifstream in(fifo);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("# USER-ANNULUS fields", 0) == 0) headers.push_back(line);
+  });
+  bool written = false;
+  for (int tries = 0; tries < 500 && !written; ++tries) {
+    try {
+      write_set(fifo, set);
+      written = true;
+    } catch (const std::runtime_error &) {    // the reader has not opened it yet
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  reader.join();
+  EXPECT_TRUE(written);
+  EXPECT_EQ(headers, (std::vector<std::string>{
+                         "# USER-ANNULUS fields, format 2: (r, z) bins",
+                         "# USER-ANNULUS fields, format 2: profiles against height",
+                         "# USER-ANNULUS fields, format 2: radial temperature profiles over a "
+                         "height band",
+                         "# USER-ANNULUS fields, format 2: roll series, one row per complete block",
+                         "# USER-ANNULUS fields, format 2: block counts and number fluxes"}));
+  EXPECT_EQ(directory_entries(dir), 1);
+}
+
+TEST(FieldFiles, OldFixedTemporaryIsHarmless)
+{
+  // issue 15, item 4: a FILE.part of an earlier version's killed writer
+  // (half a file) changes nothing: the set is written and read as if it were
+  // not there, and it is left alone (the name may be a user's file).
+  const std::string dir = temporary_directory("old-part"), path = dir + "/fields.txt";
+  std::ofstream(path + ".part") << "# USER-ANNULUS fields, format 2: (r, z) bins\n0 0 1.5";
+  std::ofstream(path + ".blocks.part") << "# USER-ANNULUS fields, format 2: block";
+  write_set(path, small_set(20, 10.0));
+  const annulus::FieldWindow w = annulus::read_field_window(path);
+  EXPECT_EQ(w.blocks_in_file, 20);
+  EXPECT_TRUE(std::filesystem::exists(path + ".part"));
+  EXPECT_EQ(directory_entries(dir), 7);    // the 5 files and the 2 leftovers
 }

@@ -10,6 +10,7 @@
 // Only the headline is searched: LAMMPS appends the echoed input line to the
 // message, which would otherwise contain the offending word in every case.
 
+#include "annulus_drive.h"
 #include "lammps_session.h"
 
 #include <gtest/gtest.h>
@@ -89,6 +90,14 @@ std::string box_with_boundary(const std::string &boundary)
   return lines.replace(at, fixed.size(), "boundary " + boundary);
 }
 
+// The granular box in 2-d (which needs a periodic z).
+std::string box_2d()
+{
+  std::string lines = box_with_boundary("f f p");
+  const std::string units = "units si\n";
+  return lines.replace(lines.find(units), units.size(), units + "dimension 2\n");
+}
+
 // A box of point particles without radius, rmass, omega or torque.
 std::string atomic_box()
 {
@@ -113,6 +122,9 @@ const std::string kBase = "fix b all annulus/base granular hooke 1000 0.9 drive 
 const std::string kWall = "fix w all annulus/wall granular hooke 1000 0.9 inner 0.05 outer 0.1\n";
 const std::string kBaseAndRun = kBase + "run 0\n";
 const std::string kWallAndRun = kWall + "run 0\n";
+
+// An integrator that takes point particles.
+const std::string kPointIntegrator = "unfix integrate\nfix integrate all nve\n";
 
 // A grain well inside the annulus of kWall, above the base of kBase.
 const std::string kGoodGrain = grain(1, 0.075, 0.0, 0.01);
@@ -352,6 +364,41 @@ std::vector<BadCase> bad_cases()
        kBase,
        {B, "radius", "rmass", "atom_style sphere"},
        "fix n all nve\nrun 0\n"},
+      // Issue 15, item 10: 2-d was accepted, with 3-d volumes.
+      {"base_dimension_2", box_2d(), kBase, {B, "needs a 3-d simulation", "dimension 2"}, ""},
+      // Issue 15, item 12: a time origin the drive's clock cannot resolve
+      // froze the base at its mean height while it imparted its velocity.
+      {"base_time_origin_unresolved",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 time_origin 1e300"),
+       {B, "time origin 1e+300", "periods"},
+       kBaseAndRun},
+      // Issue 15, item 15: a nonzero number below the smallest double.
+      {"base_number_underflows",
+       box(),
+       base_line(kModel + "drive sine 0.001 50 zero 1e-400"),
+       {B, "mean base height", "'1e-400'", "too close to 0"},
+       kBaseAndRun},
+      // Issue 15, item 15: the base sinking below the box, or rising above
+      // it, ended in LAMMPS's "Lost atoms".
+      {"base_below_the_box",
+       box() + kGoodGrain,
+       base_line(kModel + "drive sine 0.001 50 zero -0.0495") + "run 0\n",
+       {B, "lowest position z0 - A = -0.0505", "below the bottom of the box at z = -0.05"},
+       "unfix b\n" + kBaseAndRun},
+      {"base_above_the_box",
+       box() + kGoodGrain,
+       base_line(kModel + "drive sine 0.001 50 zero 0.3") + "run 0\n",
+       {B, "highest position z0 + A = 0.301", "top of the box at z = 0.3"},
+       "unfix b\n" + kBaseAndRun},
+      // Issue 15, item 15: a zero-radius grain (moved by fix nve: fix
+      // nve/sphere refuses point particles) fell through the base and was
+      // reported as "the timestep is too large".
+      {"base_zero_radius_grain",
+       box() + kGoodGrain + grain(2, 0.075, 0.02, 0.01, 0.0) + kPointIntegrator,
+       kBase + "run 6000\n",
+       {B, "atom 2 has radius 0", "radius > 0"},
+       "set atom 2 diameter 0.004 density 2500\nrun 1\n"},
       {"base_grain_below_base",
        box() + kGoodGrain + grain(2, 0.075, 0.02, -0.02),
        kBase + "run 1\n",
@@ -518,6 +565,29 @@ std::vector<BadCase> bad_cases()
        kWall,
        {W, "radius", "rmass", "atom_style sphere"},
        "fix n all nve\nrun 0\n"},
+      // Issue 15, item 10.
+      {"wall_dimension_2", box_2d(), kWall, {W, "needs a 3-d simulation", "dimension 2"}, ""},
+      // Issue 15, item 15: walls or a lid outside the box lost atoms.
+      {"wall_outer_wall_outside_the_box",
+       box() + kGoodGrain,
+       wall_line(kModel + "inner 0.05 outer 0.25") + "run 0\n",
+       {W, "outer wall (radius 0.25", "reaches x = -0.25", "outside the box"},
+       "unfix w\n" + kWallAndRun},
+      {"wall_axis_puts_the_wall_outside_the_box",
+       box() + grain(1, 0.15, 0.075, 0.01),
+       wall_line(kModel + kRadii + " axis 0.15 0") + "run 0\n",
+       {W, "reaches x = 0.25", "outside the box"},
+       "unfix w\nset atom 1 x 0.075 y 0\n" + kWallAndRun},
+      {"wall_lid_above_the_box",
+       box() + kGoodGrain,
+       wall_line(kModel + kRadii + " lid 0.35") + "run 0\n",
+       {W, "lid at z = 0.35", "above the top of the box"},
+       "unfix w\n" + kWallAndRun},
+      {"wall_zero_radius_grain",
+       box() + kGoodGrain + grain(2, -0.075, 0.0, 0.01, 0.0) + kPointIntegrator,
+       kWall + "run 1\n",
+       {W, "atom 2 has radius 0"},
+       "set atom 2 diameter 0.004 density 2500\nrun 1\n"},
       {"wall_grain_outside_outer_wall",
        box() + kGoodGrain + grain(2, 0.15, 0.0, 0.01),
        kWall + "run 1\n",
@@ -842,6 +912,45 @@ TEST(GoodInput, HertzMaterialIsAccepted)
   EXPECT_EQ(lmp.error_of(base_line("granular hertz/material 1e7 0.9 0.3" + kDrive) +
                          wall_line("granular hertz/material 1e7 0.9 0.3" + kRadii) + "run 100\n"),
             "");
+}
+
+// Issue 15, item 15: a subnormal number (below 2.2e-308, above 0) is finite:
+// it was refused as "must be a finite number".
+TEST(GoodInput, SubnormalNumbersAreAccepted)
+{
+  Watchdog watchdog("GoodInput.SubnormalNumbersAreAccepted");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+  EXPECT_EQ(lmp.error_of(base_line(kModel + "drive sine 0.001 50 phase 1e-310 zero 1e-310") +
+                         wall_line(kModel + kRadii + " axis 1e-310 -4.9e-324") + "run 10\n"),
+            "");
+}
+
+// Issue 15, item 12: a phase far beyond a double's resolution of a cycle is
+// reduced modulo 2 pi on input: the base moves (it froze at its mean height,
+// still imparting its velocity, from about 1e16 rad) and follows the core
+// drive of that phase.
+TEST(GoodInput, HugePhasesStillDriveTheBase)
+{
+  Watchdog watchdog("GoodInput.HugePhasesStillDriveTheBase");
+  for (const char *phase : {"6e16", "1e300"}) {
+    LammpsSession lmp;
+    ASSERT_EQ(lmp.error_of(box() + kGoodGrain), "");
+    ASSERT_EQ(lmp.error_of(base_line(kModel + "drive sine 0.001 50 phase " + phase) + "run 0\n"),
+              "");
+    const annulus::BaseDrive drive(annulus::DriveShape::Sine, 0.001, 50.0, std::stod(phase));
+    double lowest = 1.0, highest = -1.0;
+    for (int k = 0; k < 10; k++) {
+      const double t = k * kTimestep * 200.0;    // 10 samples over one period (20 ms)
+      const double z = lmp.fix_vector("b", 0), v = lmp.fix_vector("b", 1);
+      EXPECT_NEAR(z, drive.position(t), 1e-12) << "phase " << phase << " t " << t;
+      EXPECT_NEAR(v, drive.velocity(t), 1e-9) << "phase " << phase << " t " << t;
+      lowest = std::min(lowest, z);
+      highest = std::max(highest, z);
+      ASSERT_EQ(lmp.error_of("run 200\n"), "");
+    }
+    EXPECT_GT(highest - lowest, 1.5e-3) << "the base does not move with phase " << phase;
+  }
 }
 
 // Walls that inject energy (restitution > 1) are legal input.

@@ -93,6 +93,13 @@ TEST(NonFiniteGrain, BinningStopsBeforeAveragingIt)
 
 namespace {
 
+std::string number(double value)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  return text;
+}
+
 // The timestep warning of the boundary fixes follows the measured
 // restitution error of a contact (docs/contact_models.rst, "Stability
 // limits"): it warns when the estimated error passes 0.5%. Warnings of one
@@ -116,7 +123,7 @@ std::string timestep_warnings(const std::string &law, double restitution, double
       "create_atoms 1 single 0.045 0 0.05 units box\n"
       "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
       "fix surface all annulus/wall granular " +
-      model + std::to_string(restitution) + " inner 0.0175 outer 0.0725 impact_speed 0.3\nrun 0");
+      model + number(restitution) + " inner 0.0175 outer 0.0725 impact_speed 0.3\nrun 0");
 }
 
 TEST(TimestepWarning, RecommendedSettingsAreQuietForModerateDamping)
@@ -145,6 +152,98 @@ TEST(TimestepWarning, StrongDampingIsToldItsError)
   EXPECT_EQ(timestep_warnings("hooke", 0.2, 50.0), "");
   // Hertz e = 0.5 needs t_c/35 for 1%: 28 steps warn.
   EXPECT_NE(timestep_warnings("hertz", 0.5, 28.3).find("may be off by"), std::string::npos);
+}
+
+}    // namespace
+
+namespace {
+
+// Warnings of one grain above a static Hooke base (k = 1e5 N/m) of
+// restitution e at the timestep dt.
+std::string base_timestep_warnings(double restitution, double dt)
+{
+  char model[128];
+  std::snprintf(model, sizeof(model), "hooke 1e5 %.17g", restitution);
+  return annulus_test::warnings_of(
+      annulus_test::granular_box(0.1, -0.05, 0.1, 1e5, 0.91, dt, false) +
+      "create_atoms 1 single 0.045 0 0.05 units box\n"
+      "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+      "fix base all annulus/base granular " +
+      std::string(model) + " drive sawtooth 0 50\nrun 0");
+}
+
+// Issue 15, item 14: the timestep warning was calibrated only for e >= 0.1
+// (below it took the limit of e = 0.1): a base of e_b = 1e-6 at the
+// monolayer's dt = 2 us (307 steps per contact, where the measured error is
+// 7%) was not warned of. The limits are now measured down to e = 1e-8.
+TEST(TimestepWarning, TinyRestitutionIsWarnedAtTheDefaultSteps)
+{
+  const double t_c =
+      annulus::hooke_contact_time(1e5, kMass, annulus::hooke_gamma_n(1e-6, 1e5, kMass));
+  ASSERT_NEAR(t_c / 2e-6, 307.0, 1.0);
+  const std::string warned = base_timestep_warnings(1e-6, 2e-6);
+  EXPECT_NE(warned.find("Fix annulus/base: the timestep resolves a contact with the base in "
+                        "only 306.7 steps"),
+            std::string::npos)
+      << warned;
+  EXPECT_NE(warned.find("its restitution 1e-06 may be off by about 9.1%"), std::string::npos)
+      << warned;
+  // 0.5% needs 1310 steps; at 2000 it is quiet.
+  EXPECT_NE(warned.find("1310 steps keep it below 0.5%"), std::string::npos) << warned;
+  EXPECT_EQ(base_timestep_warnings(1e-6, t_c / 2000.0), "");
+  // The walls and Hertz contacts alike, at the recommended 28 steps.
+  for (double e : {1e-9, 1e-6, 1e-3, 0.05}) {
+    EXPECT_NE(timestep_warnings("hooke", e, 28.3).find("may be off by"), std::string::npos) << e;
+    EXPECT_NE(timestep_warnings("hertz", e, 28.3).find("may be off by"), std::string::npos) << e;
+  }
+  // The model of the error at the measured points (docs/contact_models.rst).
+  using annulus::NormalLaw;
+  EXPECT_NEAR(annulus::restitution_error_estimate(NormalLaw::Hooke, 1e-6, 925.7), 0.01, 1e-12);
+  EXPECT_NEAR(annulus::restitution_error_estimate(NormalLaw::Hertz, 1e-8, 5650.3), 0.01, 1e-12);
+  // Measured at 303 steps: 7.0% (the estimate, 9.3%, is on the safe side).
+  EXPECT_GT(annulus::restitution_error_estimate(NormalLaw::Hooke, 1e-6, 303.35), 0.070);
+  // More damping never needs fewer steps, down to e -> 0.
+  double last = 0.0;
+  for (double e = 2.0; e > 1e-12; e *= 0.7) {
+    for (NormalLaw law : {NormalLaw::Hooke, NormalLaw::Hertz}) {
+      const double n = annulus::steps_for_one_percent_error(law, e);
+      EXPECT_TRUE(std::isfinite(n) && n > 0.0) << e;
+    }
+    const double n = annulus::steps_for_one_percent_error(NormalLaw::Hooke, e);
+    EXPECT_GE(n, last) << e;
+    last = n;
+  }
+}
+
+// Issue 15, item 15: fix gravity defined after the boundary fixes adds its
+// force after their end-of-step damping, which then misses it; that was not
+// told.
+TEST(FixOrder, ForceFixesDefinedAfterTheBoundaryFixesAreWarnedOf)
+{
+  const std::string setup = annulus_test::granular_box(0.1, -0.05, 0.1, 1e5, 0.91, 2e-6, false) +
+                            "create_atoms 1 single 0.045 0 0.0025 units box\n"
+                            "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n";
+  const std::string base = "fix base all annulus/base granular hooke 1e5 0.5 drive sawtooth 0 50\n";
+  const std::string walls =
+      "fix walls all annulus/wall granular hooke 1e5 0.5 inner 0.0175 outer 0.0725\n";
+  const std::string gravity = "fix late all gravity 9.81 vector 0 0 -1\n";
+  const std::string late = annulus_test::warnings_of(setup + base + walls + gravity + "run 0");
+  EXPECT_NE(late.find("Fix annulus/base: fix late (style gravity) is defined after this fix"),
+            std::string::npos)
+      << late;
+  EXPECT_NE(late.find("settles too deep"), std::string::npos) << late;
+  EXPECT_NE(late.find("Fix annulus/wall: fix late (style gravity)"), std::string::npos) << late;
+  // Told once, not at every run.
+  EXPECT_EQ(count_of(annulus_test::warnings_of(setup + base + gravity + "run 0\nrun 0\nrun 0"),
+                     "is defined after"),
+            1);
+  // Defined first, or only fixes of the package after: quiet.
+  EXPECT_EQ(annulus_test::warnings_of(setup + gravity + base + walls + "run 0"), "");
+  EXPECT_EQ(annulus_test::warnings_of(setup + "fix viscous all viscous 1e-6\n" + base + "run 0"),
+            "");
+  EXPECT_NE(annulus_test::warnings_of(setup + base + "fix viscous all viscous 1e-6\nrun 0")
+                .find("fix viscous (style viscous) is defined after"),
+            std::string::npos);
 }
 
 }    // namespace

@@ -244,6 +244,58 @@ TEST(Mpi, FieldFilesMatchSerial)
   }
 }
 
+TEST(Mpi, FailedWritingFallsBackWithoutHangingAnyRank)
+{
+  // issue 15, item 3: only rank 0 writes; its checks and its fallback are
+  // shared with every rank (one error on all ranks for an unwritable FILE at
+  // the fix's line; a failed writing moves to the fallback on all ranks,
+  // without an error on rank 0 alone).
+  BedScene scene;
+  char dir[512] = {0};
+  if (rank() == 0) {
+    const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                       ("annulus-mpi-fallback-" + std::to_string(getpid()));
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+    std::snprintf(dir, sizeof(dir), "%s", path.string().c_str());
+  }
+  MPI_Bcast(dir, sizeof(dir), MPI_CHAR, 0, MPI_COMM_WORLD);
+  const std::filesystem::path old = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  std::string error, bad;
+  {
+    LammpsSession parallel(LammpsSession::Ranks::World);
+    parallel.run(two_rank_layout() + bed_scene(scene) +
+                 "compute bins all annulus/bin wall walls z 0 0.04 bin 2 2 sigma\n");
+    bad = parallel.error_of("fix bad all annulus/ave 10 bins file " + std::string(dir) +
+                            "/missing/fields.txt\n");
+    error = parallel.error_of(
+        "fix fields all annulus/ave 10 bins file /dev/full write 100 block 5\nrun 200\n");
+  }
+  std::filesystem::current_path(old);
+  EXPECT_NE(
+      bad.find("Fix annulus/ave: cannot write file '" + std::string(dir) + "/missing/fields.txt'"),
+      std::string::npos)
+      << "rank " << rank() << ": " << bad;
+  EXPECT_EQ(error, "") << "rank " << rank();
+  int whole = 0;
+  if (rank() == 0) {
+    const std::string fallback = std::string(dir) + "/annulus-ave-fields.txt";
+    whole = 1;
+    for (const char *suffix : {"", ".z", ".r", ".rolls", ".blocks"}) {
+      std::ifstream in(fallback + suffix);
+      std::string line;
+      bool found = false;
+      while (std::getline(in, line))
+        if (line.rfind("# samples: 20 ", 0) == 0) found = true;
+      if (!found) whole = 0;
+    }
+    std::filesystem::remove_all(dir);
+  }
+  MPI_Bcast(&whole, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  EXPECT_EQ(whole, 1) << "the fallback set is not whole, with 20 samples in every file";
+}
+
 }    // namespace
 
 int main(int argc, char **argv)
