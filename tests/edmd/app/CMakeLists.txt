@@ -23,7 +23,9 @@ set_target_properties(annulus-edmd PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_
 add_executable(test_edmd_app
   tests/test_bad_input.cpp
   tests/test_files.cpp
+  tests/test_interrupts.cpp
   tests/test_lammps_input.cpp
+  tests/test_outputs.cpp
   tests/test_placement.cpp
   tests/test_runs.cpp
   tests/test_scene.cpp

@@ -1,6 +1,8 @@
 #include "data_file.h"
 
+#include "annulus_output_file.h"
 #include "scene.h"
+#include "snapshot_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,9 +92,8 @@ void write_data_file(const std::string &path, const EngineConfig &config,
       hi[k] = config.box[k];
     }
   }
-  const std::string part = path + ".part";
-  std::FILE *f = std::fopen(part.c_str(), "w");
-  if (!f) throw std::runtime_error(path + ": cannot write the data file");
+  OutputFile out(path);
+  std::FILE *f = out.get();
   std::fprintf(
       f, "LAMMPS data file (atom_style sphere, SI units) by annulus-edmd at time %.17g\n\n", time);
   std::fprintf(f, "%zu atoms\n1 atom types\n\n", particles.size());
@@ -113,9 +114,7 @@ void write_data_file(const std::string &path, const EngineConfig &config,
   for (size_t i = 0; i < particles.size(); i++)
     std::fprintf(f, "%zu %.17g %.17g %.17g 0 0 0\n", i + 1, particles[i].vx, particles[i].vy,
                  particles[i].vz);
-  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
-  if (std::fclose(f) != 0 || !ok || std::rename(part.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot write the data file");
+  out.commit();
 }
 
 DataFileGrains read_data_file(const std::string &path)
@@ -150,7 +149,10 @@ DataFileGrains read_data_file(const std::string &path)
     if (section.empty()) {    // header
       if (words.size() == 2 && words[1] == "atoms") {
         atoms = in.whole(words[0]);
-        if (atoms < 1) in.fail("the number of atoms must be >= 1", words[0]);
+        // The engine's limit (grains.count), before a vector of that size is made.
+        if (atoms < 1 || static_cast<unsigned long long>(atoms) > kMaxSnapshotParticles)
+          in.fail("the number of atoms must be from 1 to " + std::to_string(kMaxSnapshotParticles),
+                  words[0]);
       } else if (words.size() == 3 && words[1] == "atom" && words[2] == "types") {
         in.whole(words[0]);
       } else if (words.size() == 4 && words[2].size() == 3 && words[2].substr(1) == "lo" &&

@@ -1,13 +1,15 @@
 #include "program.h"
 
+#include "annulus_output_file.h"
 #include "lammps_input.h"
 #include "run.h"
 #include "scene.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -84,16 +86,33 @@ int run_program(int argc, const char *const argv[], std::ostream &out, std::ostr
       const std::string text = soft_sphere_input(
           scene, soft, std::filesystem::absolute(scene.output.equilibrated_data_file).string(),
           scene.run.equilibration, fields);
-      std::ofstream file(lammps_input);
-      file << text;
-      file.close();
-      if (!file) throw std::runtime_error("cannot write the LAMMPS input " + lammps_input);
+      // Written whole, like every output, and never over an input.
+      const std::string option = "--lammps-input " + lammps_input;
+      for (const std::string &input : {scene.path, scene.output.equilibrated_data_file})
+        if (same_file(lammps_input, input))
+          throw InputError(option + ": names the input " + input + " (got '" + lammps_input + "')");
+      const std::string problem = output_problem(lammps_input);
+      if (!problem.empty())
+        throw InputError(option + ": cannot be written: " + problem + " (got '" + lammps_input +
+                         "')");
+      OutputFile file(lammps_input);
+      std::fputs(text.c_str(), file.get());
+      file.commit();
       return 0;
     }
     options.echo = !quiet;
     options.progress = !quiet && terminal;
     run_scene(scene, options, out, err);
     return 0;
+  } catch (const Interrupted &e) {
+    // The shell's status of a run ended by that signal.
+    err << "annulus-edmd: error: " << e.what() << '\n';
+    return 128 + e.signal();
+  } catch (const std::bad_alloc &) {
+    // The scene's sizes are checked against the memory first: this is a
+    // backstop.
+    err << "annulus-edmd: error: out of memory (std::bad_alloc): the run needs more memory than "
+           "the machine gives it\n";
   } catch (const std::exception &e) {
     err << "annulus-edmd: error: " << e.what() << '\n';
   } catch (...) {

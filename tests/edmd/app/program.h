@@ -8,7 +8,8 @@
 namespace annulus::edmd::app {
 
 // Parses the arguments, runs the scene and returns the exit status: 0 on
-// success, 1 on an error in the input or the run, 2 on a bad command line.
+// success, 1 on an error in the input or the run, 2 on a bad command line,
+// 128 + the signal (143, 130) for a run stopped by SIGTERM or SIGINT.
 // Every error is reported on `err` as "annulus-edmd: error: ...", never
 // thrown. terminal: `err` is a terminal (a progress line is drawn on it).
 int run_program(int argc, const char *const argv[], std::ostream &out, std::ostream &err,

@@ -2,23 +2,97 @@
 
 #include "annulus_field_file.h"
 #include "annulus_fields.h"
+#include "annulus_output_file.h"
 #include "data_file.h"
 #include "placement.h"
 #include "run_log.h"
 #include "snapshot_file.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace annulus::edmd::app {
 
 namespace {
+
+  namespace fs = std::filesystem;
+
+  // Events between two looks at the signal flag: a few hundredths of a
+  // second of a run.
+  constexpr std::uint64_t kEventsPerChunk = 1u << 16;
+  // The share of the machine's memory a run may plan to take.
+  constexpr double kMemoryShare = 0.8;
+
+  // ------------------------------------------------------------ signals --
+
+  volatile std::sig_atomic_t g_signal = 0;
+
+  extern "C" void on_stop_signal(int signal)
+  {
+    // A second signal ends the program at once (files are written whole:
+    // the last complete ones stay).
+    if (g_signal != 0) {
+      std::signal(signal, SIG_DFL);
+      std::raise(signal);
+      return;
+    }
+    g_signal = signal;
+  }
+
+  const char *signal_name(int signal)
+  {
+    return signal == SIGTERM ? "SIGTERM" : signal == SIGINT ? "SIGINT" : "a signal";
+  }
+
+  // SIGTERM (a batch system's time limit, kill) and SIGINT (Ctrl-C) set a
+  // flag that the run looks at between chunks of events; SIGPIPE is ignored
+  // (a log FIFO whose reader goes away is a write error, not a death). The
+  // previous handlers come back at the end of the run.
+  class StopSignals {
+   public:
+    StopSignals()
+    {
+      g_signal = 0;
+      struct sigaction action {};
+      action.sa_handler = on_stop_signal;
+      sigemptyset(&action.sa_mask);
+      sigaction(SIGTERM, &action, &old_term_);
+      sigaction(SIGINT, &action, &old_int_);
+      struct sigaction ignore {};
+      ignore.sa_handler = SIG_IGN;
+      sigemptyset(&ignore.sa_mask);
+      sigaction(SIGPIPE, &ignore, &old_pipe_);
+    }
+    ~StopSignals()
+    {
+      sigaction(SIGTERM, &old_term_, nullptr);
+      sigaction(SIGINT, &old_int_, nullptr);
+      sigaction(SIGPIPE, &old_pipe_, nullptr);
+      g_signal = 0;
+    }
+    StopSignals(const StopSignals &) = delete;
+    StopSignals &operator=(const StopSignals &) = delete;
+    int received() const { return g_signal; }
+
+   private:
+    struct sigaction old_term_ {
+    }, old_int_{}, old_pipe_{};
+  };
+
+  // ------------------------------------------------------------- series --
 
   // Times origin + k step for k = 1..last, the last one clamped to `end`:
   // computed from k, not accumulated, so that a restarted run stops at the
@@ -31,9 +105,13 @@ namespace {
     // Skip the times up to and including t (done before a restart).
     void skip_through(double t)
     {
-      k_ = std::max(1LL, static_cast<long long>(std::floor((t - origin_) / step_)) - 1);
+      if (!(step_ > 0.0)) return;
+      const double k = std::floor((t - origin_) / step_) - 1.0;
+      k_ = k > 1.0 ? static_cast<long long>(std::min(k, static_cast<double>(last_))) : 1;
       while (pending() && time() <= t) k_++;
     }
+    void start_at(long long k) { k_ = k; }
+    long long index() const { return k_; }
     bool pending() const { return k_ <= last_; }
     double time() const { return std::min(origin_ + static_cast<double>(k_) * step_, end_); }
     void advance() { k_++; }
@@ -80,22 +158,436 @@ namespace {
     return std::fabs(a - b) <= tolerance * std::max(std::fabs(a), std::fabs(b));
   }
 
-  std::unique_ptr<Engine> make_engine(const Scene &scene, const RunOptions &options)
+  std::string hex(double x)
+  {
+    char text[40];
+    std::snprintf(text, sizeof text, "%a", x);
+    return text;
+  }
+
+  // ------------------------------------------------------------- fields --
+
+  // The time averages of the fields: samples of the grains at the times
+  // equilibration + k * sample_interval, k = 1..count(). The accumulator
+  // gets whole blocks only (a block's sums, then empty samples to complete
+  // it); the block being filled is kept here. Its state is then the
+  // complete blocks and the current one, which a snapshot carries and a
+  // restart replays exactly, so that a run continued from a snapshot
+  // averages bitwise as the uninterrupted one (issue 15, item 6).
+  class FieldSampler {
+   public:
+    explicit FieldSampler(const Scene &scene) :
+        scene_(scene), accumulator_(CylindricalGrid(field_grid(scene)),
+                                    scene.binning.overlap_weighting, scene.binning.block),
+        sums_(accumulator_.empty_sums()), empty_(accumulator_.empty_sums()),
+        current_(sums_.values.size(), 0.0), window_start_(scene.run.equilibration)
+    {
+      if (scene.binning.sectors > 1) sector_counts_.assign(scene.binning.sectors, 0.0);
+    }
+
+    long long count() const
+    {
+      return static_cast<long long>(
+          std::floor(scene_.run.averaging / scene_.run.sample_interval + 1e-9));
+    }
+    long long samples() const { return samples_; }
+
+    // The settings the window depends on: equal signatures, equal sample
+    // times and bins.
+    std::string signature() const
+    {
+      const GridSpec &g = accumulator_.grid().spec();
+      std::ostringstream s;
+      s << "grid " << g.nr << ' ' << g.nz << ' ' << g.ntheta << " r " << hex(g.r_lo) << ' '
+        << hex(g.r_hi) << " z " << hex(g.z_lo) << ' ' << hex(g.z_hi) << " weighting "
+        << (accumulator_.overlap_weighting() ? "overlap" : "centre") << " block "
+        << accumulator_.samples_per_block() << " samples " << hex(scene_.run.equilibration) << ' '
+        << hex(scene_.run.sample_interval);
+      return s.str();
+    }
+
+    std::string describe() const
+    {
+      return "fields: " + std::to_string(accumulator_.grid().nr()) + " x " +
+             std::to_string(accumulator_.grid().nz()) + " bins, " + std::to_string(count()) +
+             " samples every " + format_number(scene_.run.sample_interval) + " s from " +
+             format_number(scene_.run.equilibration) + " s";
+    }
+
+    void sample(const Engine &engine)
+    {
+      grains_.clear();
+      const double mass = scene_.engine.mass, radius = 0.5 * scene_.engine.diameter;
+      for (const auto &p : engine.state_now())
+        grains_.push_back({p.x, p.y, p.z, p.vx, p.vy, p.vz, mass, radius});
+      accumulator_.add_grains(grains_, sums_);
+      for (std::size_t i = 0; i < current_.size(); i++) current_[i] += sums_.values[i];
+      samples_++;
+      if (++in_block_ == accumulator_.samples_per_block()) {
+        commit(current_, in_block_);
+        std::fill(current_.begin(), current_.end(), 0.0);
+        in_block_ = 0;
+      }
+      if (!sector_counts_.empty()) add_sector_counts(accumulator_.grid(), grains_, sector_counts_);
+    }
+
+    FieldWindowState state() const
+    {
+      FieldWindowState s;
+      s.signature = signature();
+      s.samples = samples_;
+      s.samples_in_block = in_block_;
+      s.current_block = current_;
+      s.blocks = accumulator_.block_sums();
+      s.sector_counts = sector_counts_;
+      return s;
+    }
+
+    // Continues the window of a snapshot; returns why not ("") when its
+    // settings differ. Throws InputError (naming `path`) on a window that
+    // does not add up.
+    std::string restore(const FieldWindowState &s, const std::string &path)
+    {
+      if (s.signature != signature())
+        return "the snapshot's window has other settings (" + s.signature +
+               "; the scene's: " + signature() + ")";
+      const std::size_t values = current_.size();
+      const int block = accumulator_.samples_per_block();
+      bool whole =
+          s.current_block.size() == values && s.samples_in_block >= 0 &&
+          s.samples_in_block < block &&
+          s.samples == static_cast<long long>(s.blocks.size()) * block + s.samples_in_block &&
+          s.sector_counts.size() == sector_counts_.size();
+      for (const auto &b : s.blocks) whole = whole && b.size() == values;
+      if (!whole)
+        throw InputError(path + ": the fields' window does not match its own settings (" +
+                         std::to_string(s.samples) + " samples, " +
+                         std::to_string(s.blocks.size()) + " blocks of " + std::to_string(block) +
+                         ", " + std::to_string(s.samples_in_block) + " in the current one)");
+      for (const auto &b : s.blocks) commit(b, block);
+      current_ = s.current_block;
+      in_block_ = s.samples_in_block;
+      samples_ = s.samples;
+      sector_counts_ = s.sector_counts;
+      return "";
+    }
+
+    // A window that starts after the equilibration (a restart that does not
+    // continue one): the field files give its start.
+    void start_window_at(double t) { window_start_ = t; }
+
+    // Writes the files when there was a sample; returns the log's note. The
+    // accumulator then holds the block being filled too: the last call.
+    std::string write(double time)
+    {
+      if (samples_ == 0) return "fields: no sample in this run, no field file written";
+      if (in_block_ > 0) commit(current_, in_block_);
+      in_block_ = 0;
+      FieldFileSettings settings = field_file_settings(scene_);
+      settings.time = time;
+      settings.window_start = window_start_;
+      const FieldAnalysis analysis = analyse_fields(accumulator_, settings, sector_counts_);
+      write_field_files(scene_.output.fields, accumulator_, analysis, settings);
+      return "fields: " + std::to_string(accumulator_.samples()) + " samples, " +
+             std::to_string(accumulator_.complete_blocks()) + " blocks, rolls " +
+             roll_class_name(analysis.rolls.roll_class) + ", order parameter " +
+             format_number(analysis.rolls.order) + " +- " +
+             format_number(analysis.rolls.order_error) + ", written to " + scene_.output.fields;
+    }
+
+   private:
+    // `sums` as one sample, then `samples - 1` empty ones: the accumulator
+    // counts them all, and its sums are exact functions of the blocks'.
+    void commit(const std::vector<double> &sums, int samples)
+    {
+      SampleSums block;
+      block.values = sums;
+      accumulator_.commit_sample(block);
+      for (int k = 1; k < samples; k++) accumulator_.commit_sample(empty_);
+    }
+
+    const Scene &scene_;
+    FieldAccumulator accumulator_;
+    SampleSums sums_, empty_;
+    std::vector<double> current_;    // the sums of the block being filled
+    int in_block_ = 0;
+    long long samples_ = 0;
+    std::vector<double> sector_counts_;
+    std::vector<Grain> grains_;
+    double window_start_;
+  };
+
+  // ------------------------------------------------------------ outputs --
+
+  // An output file of the run: the scene key that names it and the path (a
+  // field file's companions FILE.z, ... have the key of FILE).
+  struct OutputPath {
+    std::string key, path;
+    bool companion = false;
+    bool in_place = false;    // the log, written as the run goes
+    // How messages name it.
+    std::string label() const { return companion ? key + " (its companion " + path + ")" : key; }
+  };
+
+  std::vector<OutputPath> output_paths(const Scene &scene)
+  {
+    const OutputSettings &o = scene.output;
+    std::vector<OutputPath> out;
+    if (!o.log.empty()) out.push_back({"output.log", o.log, false, true});
+    if (!o.fields.empty() && scene.run.averaging > 0.0)
+      for (const std::string &path : field_file_paths(o.fields, scene.binning.sectors > 1))
+        out.push_back({"output.fields", path, path != o.fields});
+    if (!o.snapshot.empty()) out.push_back({"output.snapshot", o.snapshot});
+    if (!o.data_file.empty()) out.push_back({"output.data_file", o.data_file});
+    if (!o.equilibrated_data_file.empty())
+      out.push_back({"output.equilibrated_data_file", o.equilibrated_data_file});
+    return out;
+  }
+
+  // The file a path names, for comparing paths: absolute, with symlinks of
+  // its existing part resolved.
+  std::string resolved(const std::string &path)
+  {
+    std::error_code error;
+    const fs::path absolute = fs::absolute(path, error);
+    if (error) return path;
+    const fs::path canonical = fs::weakly_canonical(absolute, error);
+    return error ? absolute.lexically_normal().string() : canonical.string();
+  }
+
+  // Why `path` could not be written, or "". Directories still to be made
+  // (they are made just before the run) are judged by the nearest existing
+  // one above them. The log is written in place: an existing one must be
+  // writable itself.
+  std::string path_problem(const OutputPath &output)
+  {
+    const fs::path parent = fs::path(output.path).parent_path();
+    std::error_code error;
+    if (!parent.empty() && !fs::exists(parent, error)) {
+      fs::path up = parent;
+      while (!up.empty() && !fs::exists(up, error)) up = up.parent_path();
+      const std::string existing = up.empty() ? "." : up.string();
+      if (!fs::is_directory(existing, error))
+        return "cannot make the directory " + parent.string() + ": " + existing +
+               " is not a directory";
+      if (access(existing.c_str(), W_OK | X_OK) != 0)
+        return "cannot make the directory " + parent.string() + " in " + existing + ": " +
+               std::strerror(errno);
+      return "";
+    }
+    std::string problem = output_problem(output.path);
+    struct stat st;
+    if (problem.empty() && output.in_place && stat(output.path.c_str(), &st) == 0 &&
+        access(output.path.c_str(), W_OK) != 0)
+      problem = "cannot write " + output.path + ": " + std::strerror(errno);
+    return problem;
+  }
+
+  // Every output is checked before anything is written (issue 15, items 1
+  // to 5): each must be writable (with the system's reason when not), and
+  // none may name another output or an input (the scene, its data file, the
+  // snapshot restarted from), compared as resolved paths and, for existing
+  // files, as files (hard links). A device or a FIFO is written in place
+  // and replaces nothing: any number of outputs may name one. With
+  // make_directories the missing directories are made first.
+  void check_outputs(const Scene &scene, const RunOptions &options, bool make_directories)
+  {
+    const std::vector<OutputPath> outputs = output_paths(scene);
+    struct Input {
+      std::string name, path;
+    };
+    std::vector<Input> inputs{{"the scene file", scene.path}};
+    if (!scene.initial.data_file.empty())
+      inputs.push_back({"initial.data_file", scene.initial.data_file});
+    if (!options.restart.empty()) inputs.push_back({"the snapshot of --restart", options.restart});
+    auto is_default = [&](const std::string &key) {
+      const auto origin = scene.origins.find(key);
+      const std::string mark = ", the default";
+      return origin == scene.origins.end() ||
+             (origin->second.got.size() >= mark.size() &&
+              origin->second.got.compare(origin->second.got.size() - mark.size(), mark.size(),
+                                         mark) == 0);
+    };
+    for (std::size_t i = 0; i < outputs.size(); i++) {
+      const OutputPath &o = outputs[i];
+      if (make_directories) {
+        const fs::path parent = fs::path(o.path).parent_path();
+        std::error_code error;
+        if (!parent.empty()) fs::create_directories(parent, error);
+        if (error)
+          throw InputError(
+              scene.key_message(o.key, "cannot be written: cannot make the directory " +
+                                           parent.string() + " (" + error.message() + ")"));
+      }
+      const std::string problem = path_problem(o);
+      const std::string companion = o.companion ? "(its companion " + o.path + ") " : "";
+      if (!problem.empty())
+        throw InputError(scene.key_message(o.key, companion + "cannot be written: " + problem));
+      if (is_special_file(o.path)) continue;
+      for (const Input &input : inputs)
+        if (same_file(o.path, input.path))
+          throw InputError(scene.key_message(o.key, companion + "names " + input.name + " (" +
+                                                        resolved(input.path) +
+                                                        "): an output must not replace an input"));
+      for (std::size_t j = 0; j < i; j++)
+        if (!is_special_file(outputs[j].path) && same_file(o.path, outputs[j].path)) {
+          // Named: the one the user gave rather than a default.
+          const OutputPath *named = &o, *other = &outputs[j];
+          if (is_default(o.key) && !is_default(other->key)) std::swap(named, other);
+          throw InputError(scene.key_message(
+              named->key, (named->companion ? "(its companion " + named->path + ") " : "") +
+                              "names the same file as " + other->label() + " (" + resolved(o.path) +
+                              "): each output needs a file of its own"));
+        }
+    }
+  }
+
+  // Runs a writer of the output `key`; a failure is reported with the key.
+  template <class Write> void write_output(const Scene &scene, const std::string &key, Write write)
+  {
+    try {
+      write();
+    } catch (const InputError &) {
+      throw;
+    } catch (const std::runtime_error &e) {
+      throw std::runtime_error(
+          scene.key_message(key, std::string("could not be written: ") + e.what()));
+    }
+  }
+
+  // ------------------------------------------------------------- memory --
+
+  // The memory this machine (or this process's cgroup) has, in bytes.
+  double available_memory()
+  {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    double bytes = pages > 0 && page > 0 ? static_cast<double>(pages) * page : INFINITY;
+    std::ifstream limit("/sys/fs/cgroup/memory.max");
+    std::string word;
+    if (limit >> word && word != "max") {
+      char *end = nullptr;
+      const double cgroup = std::strtod(word.c_str(), &end);
+      if (*end == '\0' && cgroup > 0.0) bytes = std::min(bytes, cgroup);
+    }
+    return bytes;
+  }
+
+  std::string gigabytes(double bytes)
+  {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
+    return text;
+  }
+
+  // Refuses a run that would need more memory than the machine has, before
+  // anything large is allocated (issue 15, item 13: a huge grain count or
+  // domain gave std::bad_alloc after trying to allocate gigabytes). The
+  // grains come from `source`: the scene's grains.count (empty), or the
+  // file named.
+  void check_memory(const Scene &scene, std::size_t grains, double highest_z,
+                    const std::string &source)
+  {
+    const double engine = Engine::memory_needed(scene.engine, grains, highest_z);
+    const double grid = Engine::memory_needed(scene.engine, 0, highest_z);    // the cells alone
+    // The front end's copies: the initial state, the grains at a stop and
+    // those of a field sample.
+    const double front =
+        static_cast<double>(grains) * (2.0 * sizeof(ParticleState) + sizeof(Grain));
+    double fields = 0.0;
+    if (!scene.output.fields.empty() && scene.run.averaging > 0.0) {
+      const GridSpec g = field_grid(scene);
+      const double values = static_cast<double>(g.nr) * g.nz * SampleSums::kPerBin;
+      const double blocks =
+          std::floor(scene.run.averaging / scene.run.sample_interval) / scene.binning.block;
+      // The blocks, twice while a snapshot is written.
+      fields =
+          (blocks * (scene.output.snapshot.empty() ? 1.0 : 2.0) + 4.0) * values * sizeof(double);
+    }
+    const double total = engine + front + fields, available = available_memory();
+    if (!(total > kMemoryShare * available)) return;
+    const std::string what =
+        "need about " + gigabytes(total) + " of memory (the engine's cell grid " + gigabytes(grid) +
+        ", " + std::to_string(grains) + " grains " + gigabytes(engine - grid + front) +
+        ", the fields' blocks " + gigabytes(fields) + "), more than " +
+        format_number(100 * kMemoryShare) + "% of the " + gigabytes(available) +
+        " this machine has";
+    const bool box = scene.engine.domain == Domain::PeriodicBox;
+    const std::string domain = box ? "domain.box" : "domain.outer_radius";
+    if (fields >= grid && fields >= engine - grid + front)
+      throw InputError(scene.key_message("run.sample_interval", "and binning.block would " + what +
+                                                                    "; raise binning.block"));
+    if (grid >= engine - grid + front)
+      throw InputError(scene.key_message(domain, "(the domain's size) would " + what));
+    if (!source.empty()) throw InputError(source + ": its grains would " + what);
+    if (scene.origins.count("grains.count"))
+      throw InputError(scene.key_message("grains.count", "would " + what));
+    throw InputError(scene.key_message("grains.packing_fraction", "would " + what));
+  }
+
+  double highest(const std::vector<ParticleState> &states)
+  {
+    double z = -INFINITY;
+    for (const auto &p : states) z = std::max(z, p.z);
+    return z;
+  }
+
+  // ------------------------------------------------------------- engine --
+
+  // The snapshot of a restart checked against the scene: the grains it
+  // belongs to, the count, the time.
+  void check_snapshot(const Scene &scene, const SnapshotFile &file, const std::string &path)
+  {
+    const EngineConfig &c = scene.engine;
+    const Snapshot &snapshot = file.state;
+    if (file.has_grains) {
+      // Line 2, the grains line of format 2 (issue 15, item 13).
+      auto refuse = [&](const std::string &what, const std::string &key, const std::string &got) {
+        const auto origin = scene.origins.find(key);
+        throw InputError(path + ":2: " + what + ", the scene's " + key +
+                         (origin != scene.origins.end() ? " (" + origin->second.where + ")" : "") +
+                         " differs: a snapshot continues the scene that wrote it (got '" + got +
+                         "')");
+      };
+      if (file.domain != c.domain)
+        refuse(std::string("the snapshot is of ") +
+                   (file.domain == Domain::PeriodicBox ? "a periodic box" : "the annulus"),
+               "domain.type", file.domain == Domain::PeriodicBox ? "box" : "annulus");
+      if (!same(file.diameter, c.diameter, 1e-12))
+        refuse("the snapshot's grains have diameter " + format_number(file.diameter) + " m",
+               "grains.diameter", hex(file.diameter));
+      if (!same(file.mass, c.mass, 1e-9))
+        refuse("the snapshot's grains have mass " + format_number(file.mass) + " kg",
+               scene.origins.count("grains.mass") ? "grains.mass" : "grains.density",
+               hex(file.mass));
+    }
+    if (scene.grains && snapshot.particles.size() != scene.grains)
+      throw InputError(path + ": the snapshot holds " + std::to_string(snapshot.particles.size()) +
+                       " grains, the scene " + std::to_string(scene.grains) + " (grains.count)");
+    if (snapshot.time >= scene.run.end_time())
+      throw InputError(path + ": the snapshot time " + format_number(snapshot.time) +
+                       " s is not before the end of the run, " +
+                       format_number(scene.run.end_time()) + " s");
+  }
+
+  std::unique_ptr<Engine> make_engine(const Scene &scene, const RunOptions &options,
+                                      SnapshotFile &restart)
   {
     try {
       if (!options.restart.empty()) {
-        const Snapshot snapshot = read_snapshot(options.restart);
-        if (scene.grains && snapshot.particles.size() != scene.grains)
-          throw InputError(options.restart + ": the snapshot holds " +
-                           std::to_string(snapshot.particles.size()) + " grains, the scene " +
-                           std::to_string(scene.grains) + " (grains.count)");
-        if (snapshot.time >= scene.run.end_time())
-          throw InputError(options.restart + ": the snapshot time " + format_number(snapshot.time) +
-                           " s is not before the end of the run, " +
-                           format_number(scene.run.end_time()) + " s");
-        return std::make_unique<Engine>(scene.engine, snapshot);
+        restart = read_snapshot_file(options.restart);
+        check_snapshot(scene, restart, options.restart);
+        check_memory(scene, restart.state.particles.size(), highest(restart.state.particles),
+                     options.restart);
+        return std::make_unique<Engine>(scene.engine, restart.state);
       }
-      return std::make_unique<Engine>(scene.engine, initial_state(scene));
+      if (scene.initial.data_file.empty()) {
+        const double top = base_top(scene.engine) + scene.initial.height_to;
+        check_memory(scene, scene.grains, top, "");
+      }
+      const std::vector<ParticleState> initial = initial_state(scene);
+      if (!scene.initial.data_file.empty())
+        check_memory(scene, initial.size(), highest(initial), scene.initial.data_file);
+      return std::make_unique<Engine>(scene.engine, initial);
     } catch (const std::invalid_argument &e) {
       const std::string source = !options.restart.empty() ? options.restart
                                  : !scene.initial.data_file.empty()
@@ -136,67 +628,6 @@ namespace {
                 format_number(scene.run.end_time()) + " s");
   }
 
-  // The time averages of the fields: samples of the grains at the times
-  // equilibration + k * sample_interval, k = 1..count().
-  class FieldSampler {
-   public:
-    explicit FieldSampler(const Scene &scene) :
-        scene_(scene), accumulator_(CylindricalGrid(field_grid(scene)),
-                                    scene.binning.overlap_weighting, scene.binning.block),
-        sums_(accumulator_.empty_sums())
-    {
-      if (scene.binning.sectors > 1) sector_counts_.assign(scene.binning.sectors, 0.0);
-    }
-
-    long long count() const
-    {
-      return static_cast<long long>(
-          std::floor(scene_.run.averaging / scene_.run.sample_interval + 1e-9));
-    }
-
-    std::string describe() const
-    {
-      return "fields: " + std::to_string(accumulator_.grid().nr()) + " x " +
-             std::to_string(accumulator_.grid().nz()) + " bins, " + std::to_string(count()) +
-             " samples every " + format_number(scene_.run.sample_interval) + " s from " +
-             format_number(scene_.run.equilibration) + " s";
-    }
-
-    void sample(const Engine &engine)
-    {
-      grains_.clear();
-      const double mass = scene_.engine.mass, radius = 0.5 * scene_.engine.diameter;
-      for (const auto &p : engine.state_now())
-        grains_.push_back({p.x, p.y, p.z, p.vx, p.vy, p.vz, mass, radius});
-      accumulator_.add_grains(grains_, sums_);
-      accumulator_.commit_sample(sums_);
-      if (!sector_counts_.empty()) add_sector_counts(accumulator_.grid(), grains_, sector_counts_);
-    }
-
-    // Writes the files when there was a sample; returns the log's note.
-    std::string write(double time) const
-    {
-      if (accumulator_.samples() == 0)
-        return "fields: no sample in this run, no field file written";
-      FieldFileSettings settings = field_file_settings(scene_);
-      settings.time = time;
-      const FieldAnalysis analysis = analyse_fields(accumulator_, settings, sector_counts_);
-      write_field_files(scene_.output.fields, accumulator_, analysis, settings);
-      return "fields: " + std::to_string(accumulator_.samples()) + " samples, " +
-             std::to_string(accumulator_.complete_blocks()) + " blocks, rolls " +
-             roll_class_name(analysis.rolls.roll_class) + ", order parameter " +
-             format_number(analysis.rolls.order) + " +- " +
-             format_number(analysis.rolls.order_error) + ", written to " + scene_.output.fields;
-    }
-
-   private:
-    const Scene &scene_;
-    FieldAccumulator accumulator_;
-    SampleSums sums_;
-    std::vector<double> sector_counts_;
-    std::vector<Grain> grains_;
-  };
-
   // The log's last line: the events, the largest overlap, the energy balance.
   std::string end_note(const Engine &engine)
   {
@@ -205,18 +636,14 @@ namespace {
            format_number(engine.energy_residual());
   }
 
-  void ensure_parent(const std::string &path)
-  {
-    if (path.empty()) return;
-    const auto parent = std::filesystem::path(path).parent_path();
-    std::error_code error;
-    if (!parent.empty()) std::filesystem::create_directories(parent, error);
-    if (error)
-      throw std::runtime_error(parent.string() + ": cannot make the output directory (" +
-                               error.message() + ")");
-  }
-
 }    // namespace
+
+bool same_file(const std::string &a, const std::string &b)
+{
+  if (resolved(a) == resolved(b)) return true;
+  std::error_code error;    // hard links
+  return fs::exists(a, error) && fs::exists(b, error) && fs::equivalent(a, b, error) && !error;
+}
 
 std::vector<ParticleState> initial_state(const Scene &scene)
 {
@@ -252,62 +679,149 @@ std::vector<ParticleState> initial_state(const Scene &scene)
 void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out, std::ostream &err)
 {
   const OutputSettings &o = scene.output;
-  const std::unique_ptr<Engine> engine = make_engine(scene, options);
-  if (options.check_only) {
-    RunLog summary("", &out);
-    describe_scene(summary, scene, *engine);
-    summary.comment("check: the scene and its initial state are valid");
-    return;
+  // Everything is checked before anything is written: the outputs (without
+  // making their directories yet), the initial state, the run's end.
+  check_outputs(scene, options, false);
+  SnapshotFile restart;
+  const std::unique_ptr<Engine> engine = make_engine(scene, options, restart);
+  // A scene without a speed scale of its own (a box, or an annulus without
+  // gravity and drive, of grains from a file): the initial state's.
+  if (!(scene_speed_scale(scene) > 0.0)) {
+    double sum = 0.0;
+    const auto now = engine->state_now();
+    for (const auto &p : now) sum += p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
+    const std::string problem = end_time_problem(
+        scene, std::sqrt(sum / static_cast<double>(now.size())), "the initial grains' rms speed");
+    if (!problem.empty()) throw InputError(problem);
   }
-  for (const auto *path : {&o.fields, &o.log, &o.snapshot, &o.data_file, &o.equilibrated_data_file})
-    ensure_parent(*path);
-
-  RunLog log(o.log, options.echo ? &out : nullptr);
-  describe_scene(log, scene, *engine);
   const double t_start = engine->time(), t_end = scene.run.end_time();
   const double t_eq = scene.run.equilibration;
 
   std::optional<FieldSampler> fields;
-  if (!o.fields.empty() && scene.run.averaging > 0.0) {
-    fields.emplace(scene);
-    log.comment(fields->describe());
+  std::vector<std::string> notes;    // the log's notes on the restart
+  if (!o.fields.empty() && scene.run.averaging > 0.0) fields.emplace(scene);
+  if (!options.restart.empty()) {
+    notes.push_back(
+        "restart: from " + options.restart + " at t = " + format_number(t_start) + " s" +
+        (restart.has_grains ? ""
+                            : " (a snapshot of format 1: its grains are not checked against the "
+                              "scene's, and it carries no fields)"));
+    if (fields) {
+      std::string why = "the snapshot carries no averaging window";
+      if (restart.fields) why = fields->restore(*restart.fields, options.restart);
+      if (!why.empty() && t_start > t_eq) {
+        fields->start_window_at(t_start);
+        notes.push_back("fields: a new averaging window starts at the restart, t = " +
+                        format_number(t_start) + " s: " + why);
+      } else if (why.empty()) {
+        notes.push_back("fields: the averaging window continues, " +
+                        std::to_string(fields->samples()) + " samples so far");
+      }
+    }
   }
+  if (options.check_only) {
+    RunLog summary("", &out);
+    describe_scene(summary, scene, *engine);
+    for (const auto &note : notes) summary.comment(note);
+    summary.comment("check: the scene and its initial state are valid, and its outputs can be "
+                    "written");
+    return;
+  }
+  check_outputs(scene, options, true);
+
+  const StopSignals signals;
+  RunLog log(o.log, options.echo ? &out : nullptr, [&](const std::string &what) {
+    return scene.key_message("output.log", "could not be written: " + what);
+  });
+  describe_scene(log, scene, *engine);
+  for (const auto &note : notes) log.comment(note);
+  if (fields) log.comment(fields->describe());
+
   Series samples(t_eq, scene.run.sample_interval, fields ? fields->count() : 0, t_end);
+  if (fields && fields->samples() > 0)
+    samples.start_at(fields->samples() + 1);    // the continued window's next sample
+  else
+    samples.skip_through(t_start);
   Series logs(0.0, o.log_interval, static_cast<long long>(std::ceil(t_end / o.log_interval)),
               t_end);
-  samples.skip_through(t_start);
   logs.skip_through(t_start);
+  Series snapshots(0.0, o.snapshot_interval,
+                   o.snapshot_interval > 0.0
+                       ? static_cast<long long>(std::ceil(t_end / o.snapshot_interval))
+                       : 0,
+                   t_end);
+  snapshots.skip_through(t_start);
   bool equilibrated_pending = !o.equilibrated_data_file.empty() && t_eq >= t_start;
+  double snapshot_at = NAN;    // time of the last periodic snapshot written
+
+  auto write_state = [&]() {
+    SnapshotFile file;
+    file.state = engine->snapshot();
+    file.has_grains = true;
+    file.domain = scene.engine.domain;
+    file.diameter = scene.engine.diameter;
+    file.mass = scene.engine.mass;
+    if (fields) file.fields = fields->state();
+    write_output(scene, "output.snapshot", [&] { write_snapshot(o.snapshot, file); });
+  };
 
   log.columns();
   log.row(*engine);
   double logged_at = t_start;
   Progress progress(options.progress ? &err : nullptr, t_start, t_end);
   const std::uint64_t events_at_start = engine->tallies().events;
+
+  // SIGTERM or SIGINT: a last row, the snapshot, the notes, and the error
+  // that says where to continue from (issue 15, item 6).
+  auto stop_on_signal = [&]() {
+    const int signal = signals.received();
+    progress.clear();
+    log.row(*engine);
+    const std::string at = "at t = " + format_number(engine->time()) + " s";
+    std::string next = "; output.snapshot is none: no snapshot was written";
+    if (!o.snapshot.empty()) {
+      write_state();
+      next = "; the snapshot " + at + " was written to " + o.snapshot +
+             ": continue with --restart " + o.snapshot + " and another --output-dir";
+    }
+    log.comment(std::string("stopped: ") + signal_name(signal) + " " + at + next);
+    log.comment(end_note(*engine));
+    throw Interrupted(std::string("stopped by ") + signal_name(signal) + " " + at + next, signal);
+  };
+
   // A failed guard (RunFailure: collapse, a grain beyond a wall, a runaway
   // speed, ...) ends the run with a last log row and a note; the files
   // written until then stay valid, the final ones are not written.
   try {
     for (double t = t_start; t < t_end || equilibrated_pending;) {
+      if (signals.received()) stop_on_signal();
       double stop = t_end;
       if (samples.pending()) stop = std::min(stop, samples.time());
       if (logs.pending()) stop = std::min(stop, logs.time());
+      if (snapshots.pending()) stop = std::min(stop, snapshots.time());
       if (equilibrated_pending) stop = std::min(stop, t_eq);
-      if (stop > t) {
+      // In chunks of events, to see a signal soon; the engine's trajectory
+      // does not depend on where it pauses.
+      while (stop > t) {
         std::uint64_t budget = UINT64_MAX;
         if (scene.run.max_events) {
           const std::uint64_t used = engine->tallies().events - events_at_start;
           budget = used < scene.run.max_events ? scene.run.max_events - used : 0;
         }
-        if (!engine->run_until(stop, budget)) {
+        const std::uint64_t chunk = std::min(budget, kEventsPerChunk);
+        if (engine->run_until(stop, chunk)) {
+          t = stop;
+          break;
+        }
+        if (chunk == budget) {
           progress.clear();
-          if (!o.snapshot.empty()) write_snapshot(o.snapshot, engine->snapshot());
+          if (!o.snapshot.empty()) write_state();
           throw std::runtime_error(
               "run.max_events (" + std::to_string(scene.run.max_events) +
               ") reached at t = " + format_number(engine->time()) + " s" +
               (o.snapshot.empty() ? "" : "; snapshot written to " + o.snapshot));
         }
-        t = stop;
+        if (signals.received()) stop_on_signal();
       }
       if (samples.pending() && samples.time() == t) {
         fields->sample(*engine);
@@ -323,8 +837,17 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
         logs.advance();
       }
       if (equilibrated_pending && t == t_eq) {
-        write_data_file(o.equilibrated_data_file, scene.engine, engine->state_now(), t);
+        write_output(scene, "output.equilibrated_data_file", [&] {
+          write_data_file(o.equilibrated_data_file, scene.engine, engine->state_now(), t);
+        });
         equilibrated_pending = false;
+      }
+      if (snapshots.pending() && snapshots.time() == t) {
+        if (t < t_end) {    // the end's snapshot is the final one
+          write_state();
+          snapshot_at = t;
+        }
+        snapshots.advance();
       }
       progress.update(t);
     }
@@ -335,18 +858,30 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
     log.comment(std::string("stopped: ") + failure.what());
     log.comment(end_note(*engine));
     const bool equilibrated_written = !equilibrated_pending && !o.equilibrated_data_file.empty();
-    throw std::runtime_error(std::string(failure.what()) + "; the run stopped there: " +
-                             (equilibrated_written
-                                  ? "the log and the equilibrated data file written so far stay"
-                                  : "the log written so far stays") +
+    std::vector<std::string> kept{"the log"};
+    if (equilibrated_written) kept.push_back("the equilibrated data file");
+    if (!std::isnan(snapshot_at))
+      kept.push_back("the periodic snapshot of t = " + format_number(snapshot_at) + " s");
+    std::string files = kept[0];
+    for (std::size_t i = 1; i < kept.size(); i++)
+      files += (i + 1 == kept.size() ? " and " : ", ") + kept[i];
+    throw std::runtime_error(std::string(failure.what()) + "; the run stopped there: " + files +
+                             " written so far " + (kept.size() > 1 ? "stay" : "stays") +
                              " valid; no field, data or snapshot file was written at the end");
   }
   progress.clear();
   if (logged_at != t_end) log.row(*engine);
 
-  if (fields) log.comment(fields->write(engine->time()));
-  if (!o.data_file.empty()) write_data_file(o.data_file, scene.engine, engine->state_now(), t_end);
-  if (!o.snapshot.empty()) write_snapshot(o.snapshot, engine->snapshot());
+  // The snapshot first: with it the rest can be made again.
+  if (!o.snapshot.empty()) write_state();
+  if (!o.data_file.empty())
+    write_output(scene, "output.data_file",
+                 [&] { write_data_file(o.data_file, scene.engine, engine->state_now(), t_end); });
+  if (fields) {
+    std::string note;
+    write_output(scene, "output.fields", [&] { note = fields->write(engine->time()); });
+    log.comment(note);
+  }
   log.comment(end_note(*engine));
 }
 

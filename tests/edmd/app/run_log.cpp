@@ -1,16 +1,50 @@
 #include "run_log.h"
 
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <utility>
 
 namespace annulus::edmd::app {
 
-RunLog::RunLog(const std::string &path, std::ostream *echo) : echo_(echo)
+RunLog::RunLog(const std::string &path, std::ostream *echo,
+               std::function<std::string(const std::string &)> describe) :
+    path_(path),
+    describe_(std::move(describe)), echo_(echo)
 {
   if (path.empty()) return;
-  file_.open(path);
-  if (!file_) throw std::runtime_error(path + ": cannot write the log file");
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode)) {
+    // A FIFO without a reader would block the run at its start: refused,
+    // as annulus::OutputFile does.
+    const int fd = open(path.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd < 0) fail(errno);
+    fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    file_ = fdopen(fd, "w");
+    if (!file_) close(fd);
+  } else {
+    // In place: a device stays a device, a symlink is written through.
+    file_ = std::fopen(path.c_str(), "w");
+  }
+  if (!file_) fail(errno);
+}
+
+void RunLog::fail(int error)
+{
+  const std::string what = "cannot write " + path_ + ": " +
+                           (error == ENXIO ? std::string("no process reads the FIFO")
+                                           : std::string(std::strerror(error)));
+  throw std::runtime_error(describe_ ? describe_(what) : what);
+}
+
+RunLog::~RunLog()
+{
+  if (file_) std::fclose(file_);
 }
 
 const char *RunLog::column_names()
@@ -21,7 +55,12 @@ const char *RunLog::column_names()
 
 void RunLog::line(const std::string &text)
 {
-  if (file_.is_open()) file_ << text << '\n' << std::flush;
+  if (file_ && (std::fprintf(file_, "%s\n", text.c_str()) < 0 || std::fflush(file_) != 0)) {
+    const int error = errno;
+    std::fclose(file_);
+    file_ = nullptr;
+    fail(error);
+  }
   if (echo_) *echo_ << text << '\n' << std::flush;
 }
 

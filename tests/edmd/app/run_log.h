@@ -12,16 +12,28 @@
 #include "edmd_engine.h"
 
 #include <chrono>
-#include <fstream>
+#include <cstdio>
+#include <functional>
 #include <ostream>
 #include <string>
 
 namespace annulus::edmd::app {
 
+// The log is written as the run goes, line by line, so that it can be read
+// (tail -f) during the run: it is opened in place, not replaced by renaming.
+// A symlink is written through to its target, a device or a FIFO in place.
 class RunLog {
  public:
   // path empty: no file; echo: also write the lines to it (may be null).
-  RunLog(const std::string &path, std::ostream *echo);
+  // Throws std::runtime_error with the system's reason when the file cannot
+  // be opened, and later when a line cannot be written (a full disk).
+  // describe: makes the message of an error from the system's ("cannot
+  // write PATH: reason"), e.g. naming the scene key.
+  RunLog(const std::string &path, std::ostream *echo,
+         std::function<std::string(const std::string &)> describe = {});
+  ~RunLog();
+  RunLog(const RunLog &) = delete;
+  RunLog &operator=(const RunLog &) = delete;
   void comment(const std::string &text);    // a '#' line
   void columns();
   void row(const Engine &engine);
@@ -31,7 +43,11 @@ class RunLog {
  private:
   void line(const std::string &text);
 
-  std::ofstream file_;
+  [[noreturn]] void fail(int error);
+
+  std::string path_;
+  std::function<std::string(const std::string &)> describe_;
+  std::FILE *file_ = nullptr;
   std::ostream *echo_;
   std::chrono::steady_clock::time_point last_wall_;
   std::uint64_t last_events_ = 0;

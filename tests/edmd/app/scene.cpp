@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
+#include <map>
 #include <sstream>
 
 namespace annulus::edmd::app {
@@ -15,7 +17,6 @@ namespace {
   // Random placement cannot reach dense packings (random sequential addition
   // of spheres jams near 0.38); above this the scene is rejected up front.
   constexpr double kMaxPlacementPackingFraction = 0.3;
-  constexpr double kMaxBins = 1.0e7;
 
   // Where the scene's values come from: the file, patched by --set options.
   struct Source {
@@ -34,13 +35,34 @@ namespace {
     }
   };
 
+  // A copy of a node in flow style throughout: a node read in block style
+  // keeps that style when emitted, over the emitter's settings.
+  YAML::Node flow_style(const YAML::Node &node)
+  {
+    YAML::Node copy = YAML::Clone(node);
+    std::vector<YAML::Node> pending{copy};
+    while (!pending.empty()) {
+      YAML::Node n = pending.back();
+      pending.pop_back();
+      if (n.IsMap() || n.IsSequence()) n.SetStyle(YAML::EmitterStyle::Flow);
+      if (n.IsMap())
+        for (auto entry : n) pending.push_back(entry.second);
+      else if (n.IsSequence())
+        for (auto item : n) pending.push_back(item);
+    }
+    return copy;
+  }
+
+  // A value as the messages quote it, on one line.
   std::string describe(const YAML::Node &node)
   {
     if (!node.IsDefined() || node.IsNull()) return "nothing";
     if (node.IsScalar()) return "'" + node.Scalar() + "'";
     YAML::Emitter flow;
-    flow << YAML::Flow << node;
-    return flow.c_str();
+    flow << YAML::Flow << flow_style(node);
+    std::string text = flow.c_str();
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text;
   }
 
   bool is_none(const YAML::Node &node)
@@ -84,6 +106,15 @@ namespace {
     Section section(const std::string &key) const
     {
       return Section(source_, scales_, node(key), key_path(key));
+    }
+
+    // Where the key's value comes from and the value, or (absent) the
+    // fallback quoted as the default.
+    KeyOrigin origin(const std::string &key, const std::string &fallback) const
+    {
+      const YAML::Node value = node(key);
+      if (value.IsDefined()) return {source_.where(key_path(key), value), describe(value)};
+      return {source_.where(key_path(key), node_), "the default " + fallback};
     }
 
     [[noreturn]] void fail(const std::string &key, const std::string &what) const
@@ -239,6 +270,31 @@ namespace {
     std::string path_;
   };
 
+  // yaml-cpp keeps every entry of a mapping but finds the first of equal
+  // keys: a key given twice would silently lose its second value. `where`
+  // gives the place of a node: its file line, or the --set option.
+  void refuse_duplicate_keys(const YAML::Node &node, const std::string &path,
+                             const std::function<std::string(const YAML::Node &)> &where)
+  {
+    if (node.IsMap()) {
+      std::map<std::string, int> seen;    // key -> line
+      for (const auto &entry : node) {
+        const std::string key =
+            entry.first.IsScalar() ? entry.first.Scalar() : describe(entry.first);
+        const std::string child = path.empty() ? key : path + "." + key;
+        const auto [first, fresh] = seen.emplace(key, entry.first.Mark().line + 1);
+        if (!fresh)
+          throw InputError(where(entry.first) + ": duplicate key " + child + " (given first" +
+                           (first->second > 0 ? " at line " + std::to_string(first->second) : "") +
+                           "; each key may be given once) (got " + describe(entry.second) + ")");
+        refuse_duplicate_keys(entry.second, child, where);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); i++)
+        refuse_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", where);
+    }
+  }
+
   // Writes --set KEY=VALUE into the document, creating missing mappings.
   void apply_override(YAML::Node &root, const Override &o)
   {
@@ -248,6 +304,7 @@ namespace {
     } catch (const YAML::Exception &e) {
       throw InputError(o.option + ": the value is not valid YAML (" + e.msg + ")");
     }
+    refuse_duplicate_keys(value, o.key, [&](const YAML::Node &) { return o.option; });
     std::stringstream parts(o.key);
     std::vector<std::string> keys;
     for (std::string part; std::getline(parts, part, '.');) {
@@ -313,6 +370,48 @@ Override parse_override(const std::string &assignment)
   return {assignment.substr(0, eq), assignment.substr(eq + 1), "--set " + assignment};
 }
 
+double scene_speed_scale(const Scene &scene)
+{
+  const EngineConfig &c = scene.engine;
+  double v = 0.0;
+  if (c.domain == Domain::Annulus)
+    v = std::max(std::sqrt(c.gravity * c.diameter), c.drive.peak_speed());
+  if (!(v > 0.0) && scene.initial.data_file.empty()) v = std::sqrt(3.0) * scene.initial.velocity_sd;
+  return v;
+}
+
+std::string end_time_problem(const Scene &scene, double v_ref, const std::string &which)
+{
+  const EngineConfig &c = scene.engine;
+  const double t_end = scene.run.end_time();
+  const std::string key =
+      scene.run.averaging >= scene.run.equilibration ? "run.averaging" : "run.equilibration";
+  if (v_ref > 0.0 && std::isfinite(v_ref)) {
+    const double limit = kMaxRunTimeScales * c.diameter / v_ref;
+    if (!(t_end <= limit))
+      return scene.key_message(
+          key, "makes the run end at t = " + format_number(t_end) +
+                   " s, later than 10^6 sigma/v_ref = " + format_number(limit) +
+                   " s (v_ref = " + format_number(v_ref) + " m/s, " + which +
+                   "): beyond it the round-off of the event times alone makes overlaps of "
+                   "about 1e-9 sigma, near the engine's limit");
+  }
+  if (c.domain == Domain::Annulus && (c.drive.amplitude() > 0.0 || c.flat_base)) {
+    const std::string problem = c.drive.clock_problem(t_end);
+    if (!problem.empty())
+      return scene.key_message(key,
+                               "makes the run end where the drive cannot follow it: " + problem);
+  }
+  return "";
+}
+
+std::string Scene::key_message(const std::string &key, const std::string &what) const
+{
+  const auto it = origins.find(key);
+  const KeyOrigin origin = it != origins.end() ? it->second : KeyOrigin{path, "nothing"};
+  return origin.where + ": " + key + " " + what + " (got " + origin.got + ")";
+}
+
 std::string format_number(double x)
 {
   std::ostringstream s;
@@ -350,6 +449,9 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     throw InputError(path + ": cannot read the scene file: " + e.msg);
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  refuse_duplicate_keys(root, "", [&](const YAML::Node &key) {
+    return path + ":" + std::to_string(key.Mark().line + 1);
+  });
   const Source source{path, overrides};
   if (root.IsMap())
     for (const auto &o : overrides) apply_override(root, o);
@@ -374,6 +476,11 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     grains.fail_missing("mass", "or grains.density");
   c.mass = grains.has("mass") ? grains.positive("mass")
                               : grains.positive("density") * scene.grain_volume();
+  scene.origins["grains.diameter"] = grains.origin("diameter", "");
+  if (grains.has("mass"))
+    scene.origins["grains.mass"] = grains.origin("mass", "");
+  else
+    scene.origins["grains.density"] = grains.origin("density", "");
 
   const Section domain = top.section("domain");
   const std::string type = domain.word("type", "annulus");
@@ -382,6 +489,7 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     domain.allow_only({"type", "inner_radius", "outer_radius", "lid"});
     c.inner_radius = domain.non_negative("inner_radius", Kind::Length, 0.0);
     c.outer_radius = domain.positive("outer_radius", Kind::Length);
+    scene.origins["domain.outer_radius"] = domain.origin("outer_radius", "");
     if (c.outer_radius <= c.inner_radius + c.diameter)
       domain.fail("outer_radius", "must exceed inner_radius + sigma = " +
                                       format_number(c.inner_radius + c.diameter) + " m");
@@ -390,6 +498,7 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     domain.allow_only({"type", "box"});
     if (!domain.has("box")) domain.fail_missing("box", "the periodic box lengths [Lx, Ly, Lz]");
     const YAML::Node box = domain.node("box");
+    scene.origins["domain.box"] = domain.origin("box", "");
     if (!box.IsSequence() || box.size() != 3) domain.fail("box", "must be a list [Lx, Ly, Lz]");
     YAML::Node lengths;
     lengths["x"] = box[0];
@@ -451,6 +560,8 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     for (const char *key : {"height", "velocity_sd"})
       if (initial.has(key)) initial.fail_forbidden(key, "with initial.data_file");
     init.data_file = resolve(scene_dir, initial.word("data_file", ""));
+    scene.origins["initial.data_file"] = {initial.origin("data_file", "").where,
+                                          "'" + init.data_file + "'"};
     if (!std::filesystem::is_regular_file(init.data_file))
       initial.fail("data_file", "names no readable file (" + init.data_file + ")");
   } else {
@@ -474,10 +585,12 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     if (annulus) grains.fail_forbidden("packing_fraction", "in the annulus; give grains.count");
     if (grains.has("count")) grains.fail("count", "and grains.packing_fraction: give only one");
     const double eta = grains.positive("packing_fraction");
+    scene.origins["grains.packing_fraction"] = grains.origin("packing_fraction", "");
     scene.grains = static_cast<std::size_t>(std::llround(eta * box_volume / scene.grain_volume()));
     if (scene.grains == 0) grains.fail("packing_fraction", "gives no grain in the box");
   } else if (grains.has("count")) {
     scene.grains = static_cast<std::size_t>(grains.integer("count", 1, 100000000, 0));
+    scene.origins["grains.count"] = grains.origin("count", "");
   } else if (init.data_file.empty()) {
     grains.fail_missing("count");
   }
@@ -503,21 +616,61 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   r.equilibration = run.non_negative("equilibration", Kind::Time, 0.0);
   r.averaging = run.non_negative("averaging", Kind::Time, 0.0);
   if (r.end_time() <= 0.0) run.fail("averaging", "and run.equilibration must not both be 0");
+  scene.origins["run.equilibration"] = run.origin("equilibration", "0");
+  scene.origins["run.averaging"] = run.origin("averaging", "0");
+  if (scene_speed_scale(scene) > 0.0) {
+    const bool own = annulus && std::max(c.gravity, c.drive.peak_speed()) > 0.0;
+    const std::string problem =
+        end_time_problem(scene, scene_speed_scale(scene),
+                         own ? "the larger of sqrt(g sigma) and the drive's peak speed"
+                             : "sqrt(3) initial.velocity_sd");
+    if (!problem.empty()) throw InputError(problem);
+  }
   r.max_events = static_cast<std::uint64_t>(run.integer("max_events", 0, INT64_MAX, 0));
 
   // Outputs.
   const Section output = top.section("output");
-  output.allow_only({"directory", "fields", "log", "snapshot", "data_file",
+  output.allow_only({"directory", "fields", "log", "snapshot", "snapshot_interval", "data_file",
                      "equilibrated_data_file", "log_interval"});
   OutputSettings &o = scene.output;
   o.directory = output.word("directory", ".");
-  o.fields = output_path(output, "fields", annulus ? "fields.txt" : "", o.directory);
+  const KeyOrigin directory = output.origin("directory", "'.'");
+  // The origin of a file name: its key, else output.directory when that was
+  // given (it makes the path), else the scene; the path as resolved.
+  auto file_key = [&](const char *key, const std::string &fallback) {
+    const std::string file = output_path(output, key, fallback, o.directory);
+    KeyOrigin where = output.origin(key, "");
+    if (!output.has(key) && output.has("directory")) where.where = directory.where;
+    where.got = "'" + file + "'" + (output.has(key) ? "" : ", the default");
+    scene.origins[std::string("output.") + key] = where;
+    return file;
+  };
+  o.fields = file_key("fields", annulus ? "fields.txt" : "");
   if (!annulus && !o.fields.empty()) output.fail_forbidden("fields", "in a periodic box");
-  o.log = output_path(output, "log", "log.edmd", o.directory);
-  o.snapshot = output_path(output, "snapshot", "final.snapshot", o.directory);
-  o.data_file = output_path(output, "data_file", "final.data", o.directory);
-  o.equilibrated_data_file = output_path(output, "equilibrated_data_file", "", o.directory);
+  o.log = file_key("log", "log.edmd");
+  o.snapshot = file_key("snapshot", "final.snapshot");
+  o.data_file = file_key("data_file", "final.data");
+  o.equilibrated_data_file = file_key("equilibrated_data_file", "");
   o.log_interval = output.positive("log_interval", Kind::Time, o.log_interval);
+  scene.origins["output.log_interval"] = output.origin("log_interval", "0.1");
+  // Unbounded outputs are refused (issue 15, item 7): a log row costs a line
+  // and a state check, so rows at every event would fill a disk.
+  const double log_rows = r.end_time() / o.log_interval;
+  if (!(log_rows <= kMaxLogRows))
+    output.fail("log_interval", "gives " + format_number(log_rows) +
+                                    " log rows up to t = " + format_number(r.end_time()) +
+                                    " s, more than " + format_number(kMaxLogRows));
+  if (output.has("snapshot_interval") && !is_none(output.node("snapshot_interval"))) {
+    o.snapshot_interval = output.positive("snapshot_interval", Kind::Time);
+    scene.origins["output.snapshot_interval"] = output.origin("snapshot_interval", "none");
+    if (o.snapshot.empty())
+      output.fail("snapshot_interval", "needs output.snapshot, the file the snapshots replace");
+    const double snapshots = r.end_time() / o.snapshot_interval;
+    if (!(snapshots <= kMaxSnapshots))
+      output.fail("snapshot_interval", "gives " + format_number(snapshots) +
+                                           " snapshots up to t = " + format_number(r.end_time()) +
+                                           " s, more than " + format_number(kMaxSnapshots));
+  }
 
   // Sampling and binning of the fields.
   // Without fields (output.fields: none) the binning and sampling keys are
@@ -530,6 +683,13 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     r.sample_interval = run.positive("sample_interval", Kind::Time);
     if (r.sample_interval > r.averaging)
       run.fail("sample_interval", "must not exceed run.averaging");
+    // The sample count is a whole number computed from this ratio.
+    const double samples = r.averaging / r.sample_interval;
+    if (!(samples <= kMaxSamples))
+      run.fail("sample_interval", "gives " + format_number(samples) +
+                                      " samples over run.averaging, more than " +
+                                      format_number(kMaxSamples));
+    scene.origins["run.sample_interval"] = run.origin("sample_interval", "");
   }
   if (binning.has("significance"))
     binning.fail("significance", "is now a key of the rolls section (rolls.significance)");
@@ -552,8 +712,21 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
       binning.range("band", Kind::Length, {z_lo + 2.5 * c.diameter, z_lo + 5.0 * c.diameter});
   b.reduced = binning.boolean("reduced", b.reduced);
   if (b.reduced && c.gravity <= 0.0) binning.fail("reduced", "needs gravity > 0");
+  // The bin counts (issue 15, item 11: a huge ratio overflowed the int
+  // count, and --check passed the scene).
+  const EngineConfig &ce = scene.engine;
+  try {
+    bin_count(ce.inner_radius, ce.outer_radius, b.dr * ce.diameter);
+  } catch (const std::invalid_argument &e) {
+    binning.fail("dr", std::string("(in sigma) gives no usable radial bins: ") + e.what());
+  }
+  try {
+    bin_count(z_lo, b.z_hi, b.dz * ce.diameter);
+  } catch (const std::invalid_argument &e) {
+    binning.fail("dz", std::string("(in sigma) gives no usable height bins: ") + e.what());
+  }
   const GridSpec spec = field_grid(scene);
-  if (static_cast<double>(spec.nr) * spec.nz > kMaxBins)
+  if (static_cast<double>(spec.nr) * spec.nz > static_cast<double>(kMaxBins))
     binning.fail("dr", "and binning.dz give " + std::to_string(spec.nr) + " x " +
                            std::to_string(spec.nz) + " bins, too many");
 
@@ -587,11 +760,11 @@ GridSpec field_grid(const Scene &scene)
   spec.r_hi = c.outer_radius;
   spec.z_lo = c.drive.mean_height();
   spec.z_hi = b.z_hi;
-  // Whole bins: the widths are rounded so that the bins tile the ranges.
-  spec.nr =
-      static_cast<int>(std::max(1.0, std::round((spec.r_hi - spec.r_lo) / (b.dr * c.diameter))));
-  spec.nz =
-      static_cast<int>(std::max(1.0, std::round((spec.z_hi - spec.z_lo) / (b.dz * c.diameter))));
+  // Whole bins: the widths are rounded so that the bins tile the ranges, by
+  // the core's one conversion (compute annulus/bin's too), which refuses a
+  // count beyond kMaxBins before it overflows an int.
+  spec.nr = bin_count(spec.r_lo, spec.r_hi, b.dr * c.diameter);
+  spec.nz = bin_count(spec.z_lo, spec.z_hi, b.dz * c.diameter);
   spec.ntheta = b.sectors;
   return spec;
 }

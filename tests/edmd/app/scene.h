@@ -10,6 +10,7 @@
 #include "edmd_engine.h"
 
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,8 +66,26 @@ struct BinningSettings {
 struct OutputSettings {
   std::string directory;
   std::string fields, log, snapshot, data_file, equilibrated_data_file;
-  double log_interval = 0.1;    // s
+  double log_interval = 0.1;         // s
+  double snapshot_interval = 0.0;    // s between periodic snapshots; 0: none
 };
+
+// Where a key's value came from, for messages about it found after reading
+// (an output that cannot be written, a snapshot of other grains): "<file>:
+// <line>", the command-line option, or the scene file for a default; and the
+// value as the messages quote it ('run/log.edmd', {sigma: 3}).
+struct KeyOrigin {
+  std::string where;
+  std::string got;
+};
+
+// Bounds of what a scene may ask for (docs/annulus_edmd.rst): each is far
+// above any study's needs and far below what would overflow a count, fill a
+// disk or run forever.
+constexpr double kMaxSamples = 1.0e8;          // field samples over the window
+constexpr double kMaxLogRows = 1.0e6;          // rows of the log (~150 MB)
+constexpr double kMaxSnapshots = 1.0e5;        // periodic snapshots over the run
+constexpr double kMaxRunTimeScales = 1.0e6;    // end time, in sigma / v_ref
 
 struct Scene {
   std::string path;    // the scene file
@@ -78,6 +97,14 @@ struct Scene {
   BinningSettings binning;    // used when output.fields is not empty
   RollCriterion criterion;    // of the roll analysis of the fields
   OutputSettings output;
+  // The origins of the keys named by messages after reading: grains.count,
+  // grains.diameter, grains.mass (or density), domain.outer_radius,
+  // domain.box, initial.data_file, run.equilibration, run.averaging and
+  // every output.* key.
+  std::map<std::string, KeyOrigin> origins;
+  // "<where>: <key> <what> (got <value>)", the program's error line for a
+  // key of the scene.
+  std::string key_message(const std::string &key, const std::string &what) const;
   double grain_volume() const;
   double density() const { return engine.mass / grain_volume(); }
 };
@@ -89,6 +116,18 @@ std::string format_number(double x);
 // stays at its mean height).
 double base_top(const EngineConfig &config);
 double base_bottom(const EngineConfig &config);
+
+// v_ref, the speed scale of the engine's guards (docs/annulus_edmd.rst):
+// the larger of sqrt(g sigma) and the drive's peak speed in the annulus,
+// else sqrt(3) initial.velocity_sd; 0 when the scene has none (then the
+// initial state's rms speed is used).
+double scene_speed_scale(const Scene &scene);
+// The error line when the run cannot end at the scene's end time, else "":
+// the end must lie within kMaxRunTimeScales sigma / v_ref, beyond which the
+// round-off of the event times (t 2^-52) alone makes overlaps of ~1e-9
+// sigma, a tenth of the engine's limit, and within the drive clock's range
+// (issue 15, item 7: run.averaging = 1e300 never ended). which: what v_ref is.
+std::string end_time_problem(const Scene &scene, double v_ref, const std::string &which);
 
 // Reads, overrides and validates a scene; throws InputError naming the file
 // and line (or the --set option) of the offending key and its value.

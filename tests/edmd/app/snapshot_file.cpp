@@ -1,19 +1,25 @@
 #include "snapshot_file.h"
 
+#include "annulus_output_file.h"
 #include "scene.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace annulus::edmd::app {
 
 namespace {
 
-  constexpr const char *kMagic = "annulus-edmd snapshot 1";
+  constexpr const char *kMagic1 = "annulus-edmd snapshot 1";
+  constexpr const char *kMagic2 = "annulus-edmd snapshot 2";
+  // No sane grid has more (the scene allows 10^7 bins of 13 values).
+  constexpr std::uint64_t kMaxWindowValues = 1000000000;
 
   // The tallies in file order: the counts, then the energies.
   template <class Tallies_, class Count, class Energy>
@@ -27,58 +33,105 @@ namespace {
       energy(*e);
   }
 
+  // The words of one line, read in place (block lines hold ~10^4 values).
   class Fields {
    public:
     Fields(const std::string &path, int line, const std::string &text) :
-        path_(path), line_(line), words_(text)
+        path_(path), line_(line), text_(text)
     {}
+    int line() const { return line_; }
     [[noreturn]] void fail(const std::string &what) const
     {
       throw InputError(path_ + ":" + std::to_string(line_) + ": " + what);
     }
-    void expect(const std::string &word)
+    std::string word()
     {
-      std::string w;
-      if (!(words_ >> w) || w != word) fail("expected '" + word + "' (got '" + w + "')");
+      const std::string w = peek();
+      at_ = text_.find_first_not_of(" \t", at_);
+      at_ = at_ == std::string::npos ? text_.size() : at_ + w.size();
+      return w;
+    }
+    void expect(const std::string &expected)
+    {
+      const std::string w = word();
+      if (w != expected) fail("expected '" + expected + "' (got '" + w + "')");
     }
     double real()
     {
-      std::string w;
-      words_ >> w;
+      const std::string w = word();
       char *end = nullptr;
       const double x = std::strtod(w.c_str(), &end);
       if (w.empty() || *end != '\0') fail("expected a number (got '" + w + "')");
       return x;
     }
-    std::uint64_t count()
+    // A number that must be finite; what names it in the message.
+    double finite(const char *what)
     {
-      std::string w;
-      words_ >> w;
-      char *end = nullptr;
-      const unsigned long long x = std::strtoull(w.c_str(), &end, 10);
-      if (w.empty() || *end != '\0' || w[0] == '-') fail("expected a count (got '" + w + "')");
+      const std::string w = peek();
+      const double x = real();
+      if (!std::isfinite(x)) fail(std::string(what) + " must be finite (got '" + w + "')");
       return x;
+    }
+    std::uint64_t count(std::uint64_t limit = UINT64_MAX)
+    {
+      const std::string w = word();
+      char *end = nullptr;
+      errno = 0;
+      const unsigned long long x = std::strtoull(w.c_str(), &end, 10);
+      if (w.empty() || *end != '\0' || w[0] == '-' || errno == ERANGE)
+        fail("expected a count (got '" + w + "')");
+      if (x > limit)
+        fail("the count must be at most " + std::to_string(limit) + " (got '" + w + "')");
+      return x;
+    }
+    std::string peek() const
+    {
+      const std::size_t start = text_.find_first_not_of(" \t", at_);
+      if (start == std::string::npos) return "";
+      const std::size_t stop = text_.find_first_of(" \t", start);
+      return text_.substr(start, stop == std::string::npos ? std::string::npos : stop - start);
     }
     void end()
     {
-      std::string w;
-      if (words_ >> w) fail("unexpected '" + w + "' at the end of the line");
+      const std::string w = word();
+      if (!w.empty()) fail("unexpected '" + w + "' at the end of the line");
+    }
+    std::string rest()
+    {
+      const std::size_t start = text_.find_first_not_of(" \t", at_);
+      at_ = text_.size();
+      return start == std::string::npos ? "" : text_.substr(start);
     }
 
    private:
     std::string path_;
     int line_;
-    std::istringstream words_;
+    std::string text_;
+    std::size_t at_ = 0;    // the next character to read
   };
+
+  void print_values(std::FILE *f, const char *name, const std::vector<double> &values)
+  {
+    std::fputs(name, f);
+    for (double v : values) {
+      if (v == 0.0 && !std::signbit(v))
+        std::fputs(" 0", f);    // most sums of a sparse grid
+      else
+        std::fprintf(f, " %a", v);
+    }
+    std::fputc('\n', f);
+  }
 
 }    // namespace
 
-void write_snapshot(const std::string &path, const Snapshot &s)
+void write_snapshot(const std::string &path, const SnapshotFile &file)
 {
-  const std::string part = path + ".part";
-  std::FILE *f = std::fopen(part.c_str(), "w");
-  if (!f) throw std::runtime_error(path + ": cannot write the snapshot");
-  std::fprintf(f, "%s\ntime %a\ntallies", kMagic, s.time);
+  const Snapshot &s = file.state;
+  OutputFile out(path);
+  std::FILE *f = out.get();
+  std::fprintf(f, "%s\ngrains %s %a %a\ntime %a\ntallies", kMagic2,
+               file.domain == Domain::PeriodicBox ? "box" : "annulus", file.diameter, file.mass,
+               s.time);
   Tallies t = s.tallies;
   for_each_tally(
       t, [&](std::uint64_t c) { std::fprintf(f, " %" PRIu64, c); },
@@ -87,61 +140,156 @@ void write_snapshot(const std::string &path, const Snapshot &s)
   for (const auto &p : s.particles)
     std::fprintf(f, "%a %a %a %a %a %a %a %a %" PRIu64 "\n", p.x, p.y, p.z, p.vx, p.vy, p.vz,
                  p.t_local, p.t_last_collision, p.collisions);
-  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
-  if (std::fclose(f) != 0 || !ok || std::rename(part.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot write the snapshot");
+  if (file.fields) {
+    const FieldWindowState &w = *file.fields;
+    std::fprintf(f, "fields %s\nwindow %lld %d %zu %zu %zu\n", w.signature.c_str(), w.samples,
+                 w.samples_in_block, w.current_block.size(), w.blocks.size(),
+                 w.sector_counts.size());
+    print_values(f, "current", w.current_block);
+    for (const auto &block : w.blocks) print_values(f, "block", block);
+    if (!w.sector_counts.empty()) print_values(f, "sectors", w.sector_counts);
+  }
+  std::fprintf(f, "end\n");
+  out.commit();
 }
 
-Snapshot read_snapshot(const std::string &path)
+SnapshotFile read_snapshot_file(const std::string &path)
 {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the snapshot file");
   int line_number = 0;
   std::string text;
+  bool at_end = false;
+  auto read_line = [&]() {
+    at_end = !std::getline(in, text);
+    if (!at_end) ++line_number;
+    return !at_end;
+  };
   auto next = [&]() {
-    if (!std::getline(in, text))
+    if (!read_line())
       throw InputError(path + ":" + std::to_string(line_number + 1) +
                        ": the snapshot is truncated");
-    return Fields(path, ++line_number, text);
+    return Fields(path, line_number, text);
   };
-  if (!std::getline(in, text) || text != kMagic)
-    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1 (got '" + text + "')");
-  line_number = 1;
-  Snapshot s;
+  read_line();
+  const bool format2 = text == kMagic2;
+  if (at_end || (!format2 && text != kMagic1))
+    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1 or 2 (got '" + text +
+                     "')");
+  SnapshotFile file;
+  Snapshot &s = file.state;
+  if (format2) {
+    Fields f = next();
+    f.expect("grains");
+    const std::string domain = f.word();
+    if (domain != "annulus" && domain != "box")
+      f.fail("the domain must be annulus or box (got '" + domain + "')");
+    file.domain = domain == "box" ? Domain::PeriodicBox : Domain::Annulus;
+    file.diameter = f.finite("the diameter");
+    file.mass = f.finite("the mass");
+    if (!(file.diameter > 0.0 && file.mass > 0.0))
+      f.fail("the diameter and the mass must be > 0 (got '" + text + "')");
+    f.end();
+    file.has_grains = true;
+  }
   {
     Fields f = next();
     f.expect("time");
-    s.time = f.real();
+    s.time = f.finite("the time");
     f.end();
   }
   {
     Fields f = next();
     f.expect("tallies");
     for_each_tally(
-        s.tallies, [&](std::uint64_t &c) { c = f.count(); }, [&](double &e) { e = f.real(); });
+        s.tallies, [&](std::uint64_t &c) { c = f.count(); },
+        [&](double &e) { e = f.finite("an energy tally"); });
     f.end();
   }
   {
     Fields f = next();
     f.expect("max_overlap");
-    s.max_overlap_seen = f.real();
+    s.max_overlap_seen = f.finite("the largest overlap");
+    if (s.max_overlap_seen < 0.0)
+      f.fail("the largest overlap must be >= 0 (got '" + text.substr(12) + "')");
     f.end();
   }
   Fields header = next();
   header.expect("particles");
-  s.particles.resize(header.count());
+  // Reserved with a cap: a corrupt count must not allocate gigabytes before
+  // the file runs out.
+  const std::uint64_t n = header.count(kMaxSnapshotParticles);
   header.end();
-  for (auto &p : s.particles) {
+  s.particles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 1u << 20)));
+  for (std::uint64_t i = 0; i < n; i++) {
     Fields f = next();
-    for (double *x : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.t_local, &p.t_last_collision})
-      *x = f.real();
+    ParticleState p{};
+    for (double *x : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.t_local})
+      *x = f.finite("a position, velocity or local clock");
+    const std::string last = f.peek();
+    p.t_last_collision = f.real();
     p.collisions = f.count();
     f.end();
+    const std::string particle = "particle " + std::to_string(i) + ": ";
+    if (p.t_local > s.time)
+      f.fail(particle + "its local clock " + format_number(p.t_local) +
+             " s is after the snapshot time " + format_number(s.time) + " s");
+    // -inf: it has not collided yet.
+    if (std::isnan(p.t_last_collision) || p.t_last_collision == INFINITY ||
+        p.t_last_collision > s.time)
+      f.fail(particle + "its last collision, at " + format_number(p.t_last_collision) +
+             " s, is after the snapshot time " + format_number(s.time) + " s (got '" + last + "')");
+    s.particles.push_back(p);
   }
-  if (std::getline(in, text) && !text.empty())
-    throw InputError(path + ":" + std::to_string(line_number + 1) +
-                     ": unexpected text after the last particle");
-  return s;
+  if (!format2) {
+    if (read_line() && !text.empty())
+      throw InputError(path + ":" + std::to_string(line_number) +
+                       ": unexpected text after the last particle");
+    return file;
+  }
+  Fields f = next();
+  const std::string key = f.word();
+  if (key == "fields") {
+    FieldWindowState w;
+    w.signature = f.rest();
+    Fields window = next();
+    window.expect("window");
+    w.samples = static_cast<long long>(window.count(INT64_MAX));
+    w.samples_in_block = static_cast<int>(window.count(INT32_MAX));
+    const std::uint64_t values = window.count(kMaxWindowValues);
+    const std::uint64_t blocks = window.count(kMaxWindowValues);
+    const std::uint64_t sectors = window.count(100000);
+    window.end();
+    if (values * (blocks + 1) > kMaxWindowValues)
+      window.fail("the window's blocks hold more than " + std::to_string(kMaxWindowValues) +
+                  " values (got '" + text + "')");
+    auto read_values = [&](const char *name, std::uint64_t count) {
+      Fields v = next();
+      v.expect(name);
+      std::vector<double> out(static_cast<std::size_t>(count));
+      for (double &x : out) x = v.finite("a sum of the fields");
+      v.end();
+      return out;
+    };
+    w.current_block = read_values("current", values);
+    for (std::uint64_t b = 0; b < blocks; b++) w.blocks.push_back(read_values("block", values));
+    if (sectors) w.sector_counts = read_values("sectors", sectors);
+    file.fields = std::move(w);
+    f = next();
+    f.expect("end");
+  } else if (key != "end") {
+    f.fail("expected 'fields' or 'end' (got '" + key + "')");
+  }
+  f.end();
+  if (read_line() && !text.empty())
+    throw InputError(path + ":" + std::to_string(line_number) +
+                     ": unexpected text after the end line");
+  return file;
+}
+
+Snapshot read_snapshot(const std::string &path)
+{
+  return read_snapshot_file(path).state;
 }
 
 }    // namespace annulus::edmd::app

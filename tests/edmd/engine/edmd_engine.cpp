@@ -153,6 +153,52 @@ namespace {
     return x;
   }
 
+  // The cell grid of a configuration (Engine::Impl::build_grid), with the
+  // counts as doubles so that a huge domain is measured before it overflows.
+  struct GridShape {
+    double n[3] = {1.0, 1.0, 1.0};
+    double width[3] = {1.0, 1.0, 1.0};
+    double origin[3] = {0.0, 0.0, 0.0};
+    double layer0_top = 0.0;    // annulus: top of the open bottom layer
+    double cells() const { return n[0] * n[1] * n[2]; }
+  };
+
+  // highest_z: the highest grain centre (annulus; -inf for none).
+  GridShape grid_shape(const EngineConfig &cfg, std::size_t grains, double highest_z)
+  {
+    GridShape g;
+    const double sigma = cfg.diameter, half_sigma = 0.5 * sigma;
+    const double min_width = sigma * (1.0 + kCellMargin);
+    if (cfg.domain == Domain::PeriodicBox) {
+      for (int k = 0; k < 3; ++k) {
+        g.n[k] = std::max(3.0, std::floor(cfg.box[k] / min_width));
+        g.width[k] = cfg.box[k] / g.n[k];
+        g.origin[k] = 0.0;
+      }
+      return g;
+    }
+    const double span = 2.0 * cfg.outer_radius;
+    g.n[0] = g.n[1] = std::max(1.0, std::floor(span / min_width));
+    g.width[0] = g.width[1] = span / g.n[0];
+    g.origin[0] = g.origin[1] = -cfg.outer_radius;
+    g.width[2] = g.width[0];
+    const double base_top =
+        cfg.drive.mean_height() + (cfg.flat_base ? 0.0 : std::fabs(cfg.drive.amplitude()));
+    g.layer0_top = base_top + half_sigma * (1.0 + 2.0 * kCellMargin);
+    // Regular layers up to a height from the number of grains (a loose bed
+    // of n sigma^3 = 0.4, twice over, plus 10 sigma) or above the highest
+    // initial grain, whichever is higher; the top layer is open.
+    const double area =
+        0.5 * kTwoPi * (cfg.outer_radius * cfg.outer_radius - cfg.inner_radius * cfg.inner_radius);
+    double cover = 2.0 * grains * (sigma * sigma) * sigma / (0.4 * area) + 10.0 * sigma;
+    cover = std::max(cover, highest_z - g.layer0_top + 5.0 * sigma);
+    if (std::isfinite(cfg.lid_height)) cover = (cfg.lid_height - half_sigma) - g.layer0_top + sigma;
+    cover = std::min(cover, 1e6 * sigma);
+    g.n[2] = std::max(3.0, 2.0 + std::ceil(cover / g.width[2]));
+    g.origin[2] = g.layer0_top - g.width[2];
+    return g;
+  }
+
 }    // namespace
 
 struct Engine::Impl {
@@ -322,33 +368,22 @@ struct Engine::Impl {
 
   void build_grid(const std::vector<ParticleState> &states)
   {
-    const double min_width = sigma * (1.0 + kCellMargin);
-    if (periodic) {
-      for (int k = 0; k < 3; ++k) {
-        n[k] = std::max(3, static_cast<int>(std::floor(box[k] / min_width)));
-        width[k] = box[k] / n[k];
-        origin[k] = 0.0;
-      }
-    } else {
-      const double span = 2.0 * cfg.outer_radius;
-      n[0] = n[1] = std::max(1, static_cast<int>(std::floor(span / min_width)));
-      width[0] = width[1] = span / n[0];
-      origin[0] = origin[1] = -cfg.outer_radius;
-      width[2] = width[0];
-      layer0_top = base_top() + half_sigma * (1.0 + 2.0 * kCellMargin);
-      // Regular layers up to a height from the number of grains (a loose bed
-      // of n sigma^3 = 0.4, twice over, plus 10 sigma) or above the highest
-      // initial grain, whichever is higher; the top layer is open.
-      const double area =
-          0.5 * kTwoPi *
-          (cfg.outer_radius * cfg.outer_radius - cfg.inner_radius * cfg.inner_radius);
-      double cover = 2.0 * states.size() * sigma2 * sigma / (0.4 * area) + 10.0 * sigma;
-      for (const ParticleState &p : states) cover = std::max(cover, p.z - layer0_top + 5.0 * sigma);
-      if (has_lid) cover = lid_contact - layer0_top + sigma;
-      cover = std::min(cover, 1e6 * sigma);
-      n[2] = std::max(3, 2 + static_cast<int>(std::ceil(cover / width[2])));
-      origin[2] = layer0_top - width[2];
+    double highest = -kInf;
+    for (const ParticleState &p : states) highest = std::max(highest, p.z);
+    const GridShape shape = grid_shape(cfg, states.size(), highest);
+    // The cells are numbered by int: a domain too large for that (or for the
+    // memory, which callers check with Engine::memory_needed) is refused
+    // before anything is allocated.
+    std::ostringstream what;
+    what << "the domain needs a cell grid of " << shape.n[0] << " x " << shape.n[1] << " x "
+         << shape.n[2] << " cells of " << shape.width[0] << ", more than 2^31";
+    require(shape.cells() < 2147483648.0, what.str());
+    for (int k = 0; k < 3; ++k) {
+      n[k] = static_cast<int>(shape.n[k]);
+      width[k] = shape.width[k];
+      origin[k] = shape.origin[k];
     }
+    if (!periodic) layer0_top = shape.layer0_top;
     const std::size_t cells = static_cast<std::size_t>(n[0]) * n[1] * n[2];
     cell_total = cells;
     allocate_blocks(cell_storage, cell_offset, block_size);
@@ -714,11 +749,12 @@ struct Engine::Impl {
       return t;
     }
     if (base_shape == BaseShape::Sine) return sine_base_time(p, t_start, speed);
-    const double f = d.frequency(), phase_cycles = d.phase() / kTwoPi;
+    // The drive's clock counts from its time origin (annulus_drive.h).
+    const double f = d.frequency(), phase_cycles = d.phase() / kTwoPi, t0 = d.time_origin();
     auto piece_start = [&](double k) {
-      return (piece_offset + k * piece_cycles - phase_cycles) / f;
+      return t0 + (piece_offset + k * piece_cycles - phase_cycles) / f;
     };
-    double k = std::floor((f * t_start + phase_cycles - piece_offset) / piece_cycles);
+    double k = std::floor((f * (t_start - t0) + phase_cycles - piece_offset) / piece_cycles);
     while (piece_start(k) > t_start) k -= 1.0;
     while (piece_start(k + 1.0) <= t_start) k += 1.0;
     // A grain in layer 0 lands within its flight; the bound only guards
@@ -1272,6 +1308,12 @@ struct Engine::Impl {
   {
     validate_config();
     derive_constants();
+    // A start where the drive's clock no longer resolves its period (a time
+    // far from the drive's time origin, e.g. of a corrupt snapshot).
+    if (!periodic && (cfg.flat_base || cfg.drive.amplitude() != 0.0)) {
+      const std::string problem = cfg.drive.clock_problem(time);
+      require(problem.empty(), problem);
+    }
     require(!states.empty(), "no particles");
     require(states.size() < static_cast<std::size_t>(std::numeric_limits<int>::max()),
             "too many particles");
@@ -1750,6 +1792,19 @@ Engine::Engine(const EngineConfig &config, const Snapshot &snapshot) :
 }
 
 Engine::~Engine() = default;
+
+double Engine::memory_needed(const EngineConfig &config, std::size_t grains, double highest_z)
+{
+  const GridShape shape = grid_shape(config, grains, highest_z);
+  // A cell block of 8 ints (the block size doubles only if a cell
+  // overflows), a flag per column and layer; per grain its prediction and
+  // motion records, its heap node and slot, and the two state vectors that
+  // loading makes.
+  const double per_grain =
+      sizeof(Grain) + sizeof(Motion) + 16.0 + sizeof(int) + 2.0 * sizeof(ParticleState);
+  return shape.cells() * 8.0 * sizeof(int) + shape.n[0] * shape.n[1] + shape.n[2] +
+         static_cast<double>(grains) * per_grain;
+}
 
 bool Engine::run_until(double t_end, std::uint64_t max_events)
 {

@@ -165,6 +165,13 @@ class Engine {
   // order of a real contact's duration, Luding & McNamara 1998); 0 (off) in
   // the periodic box, which has no time scale of its own.
   static double default_tc(const EngineConfig &config);
+  // About the memory (bytes) an engine takes for `grains` grains whose
+  // centres reach up to highest_z (annulus; ignored in a periodic box): its
+  // cell grid, which grows with the domain, and its per-grain tables. For
+  // refusing a domain or a count that does not fit before building the
+  // engine; the constructor itself refuses a grid of 2^31 cells or more (the
+  // cells are numbered by int) with std::invalid_argument.
+  static double memory_needed(const EngineConfig &config, std::size_t grains, double highest_z);
 
  private:
   struct Impl;

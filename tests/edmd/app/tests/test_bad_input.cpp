@@ -146,7 +146,69 @@ namespace {
                    {"scene.yaml:12:", "drive.frequency must be a finite number", "(got '.inf')"}},
           BadScene{"packing_fraction_in_the_annulus",
                    {{"count:", "packing_fraction: 0.1"}},
-                   {"scene.yaml:4:", "grains.packing_fraction is not allowed in the annulus"}}),
+                   {"scene.yaml:4:", "grains.packing_fraction is not allowed in the annulus"}},
+          // Issue 15, item 7: unbounded outputs (a negative sample count and
+          // exit 0; a run that never ends; a log of 52 MB in 10 s).
+          BadScene{"sample_interval_tiny",
+                   {{"sample_interval:", "sample_interval: 1e-300"}},
+                   {"scene.yaml:25:", "run.sample_interval gives 4e+298 samples over run.averaging",
+                    "more than 100000000", "(got '1e-300')"}},
+          BadScene{"averaging_never_ends",
+                   {{"averaging:", "averaging: 1e300"}},
+                   {"scene.yaml:24:", "run.averaging makes the run end at t = 1e+300 s",
+                    "later than 10^6 sigma/v_ref", "(got '1e300')"}},
+          BadScene{"equilibration_never_ends",
+                   {{"equilibration:", "equilibration: 1e7"}},
+                   {"scene.yaml:23:", "run.equilibration makes the run end at t = 10000000",
+                    "(got '1e7')"}},
+          BadScene{
+              "log_interval_tiny",
+              {{"log_interval:", "log_interval: 1e-9"}},
+              {"scene.yaml:29:", "output.log_interval gives 60000000 log rows up to t = 0.06 s",
+               "more than 1000000", "(got '1e-9')"}},
+          BadScene{"snapshot_interval_tiny",
+                   {{"log_interval:", "log_interval: 0.02\n  snapshot_interval: 1e-12"}},
+                   {"scene.yaml:30:", "output.snapshot_interval gives 6e+10 snapshots",
+                    "more than 100000", "(got '1e-12')"}},
+          BadScene{
+              "snapshot_interval_without_snapshot",
+              {{"log_interval:",
+                "log_interval: 0.02\n  snapshot: none\n  snapshot_interval: 0.01"}},
+              {"scene.yaml:31:", "output.snapshot_interval needs output.snapshot", "(got '0.01')"}},
+          BadScene{
+              "snapshot_interval_not_a_time",
+              {{"log_interval:", "log_interval: 0.02\n  snapshot_interval: often"}},
+              {"scene.yaml:30:", "output.snapshot_interval must be a number", "(got 'often')"}},
+          // Issue 15, item 11: the bin count overflowed its int (and --check
+          // passed the scene).
+          BadScene{"radial_bins_overflow",
+                   {{"block:", "dr: 1e-30"}},
+                   {"scene.yaml:27:", "binning.dr (in sigma) gives no usable radial bins",
+                    "more than the 10000000 allowed", "(got '1e-30')"}},
+          BadScene{"height_bins_overflow",
+                   {{"block:", "dz: 1e-300"}},
+                   {"scene.yaml:27:", "binning.dz (in sigma) gives no usable height bins",
+                    "(got '1e-300')"}},
+          // Issue 15, item 13: duplicate keys were accepted, the first one
+          // winning; a huge domain gave std::bad_alloc.
+          BadScene{"duplicate_top_key",
+                   {{"seed:", "seed: 7\nseed: 8"}},
+                   {"scene.yaml:19:", "duplicate key seed (given first at line 18", "(got '8')"}},
+          BadScene{"duplicate_nested_key",
+                   {{"amplitude:", "amplitude: 1.12e-3\n  amplitude: 2e-3"}},
+                   {"scene.yaml:12:", "duplicate key drive.amplitude (given first at line 11",
+                    "(got '2e-3')"}},
+          BadScene{"duplicate_section",
+                   {{"seed:", "seed: 7\nrun: {averaging: 1}"}},
+                   {"scene.yaml:23:", "duplicate key run (given first at line 19",
+                    "(got {equilibration: 0.02, averaging: 0.04, sample_interval: 0.002})"}},
+          BadScene{"duplicate_key_in_a_flow_mapping",
+                   {{"height:", "height: [{sigma: 0.5, sigma: 1}, {sigma: 4}]"}},
+                   {"scene.yaml:20:", "duplicate key initial.height[0].sigma", "(got '1')"}},
+          BadScene{"domain_too_large_for_the_memory",
+                   {{"outer_radius:", "outer_radius: 1000"}, {"log_interval:", "fields: none"}},
+                   {"scene.yaml:8:", "domain.outer_radius (the domain's size) would need about",
+                    "of memory", "this machine has", "(got '1000')"}}),
       [](const ::testing::TestParamInfo<BadScene> &info) { return info.param.name; });
 
   struct BadCommand {
@@ -217,7 +279,21 @@ namespace {
           BadCommand{"missing_snapshot",
                      {"SCENE", "--restart", "DIR/nowhere.snapshot"},
                      1,
-                     {"nowhere.snapshot: cannot open the snapshot file"}}),
+                     {"nowhere.snapshot: cannot open the snapshot file"}},
+          // Issue 15, item 13.
+          BadCommand{"duplicate_key_in_a_set_value",
+                     {"SCENE", "--check", "--set",
+                      "drive={shape: sine, amplitude: 1e-3, amplitude: 2e-3, frequency: 50}"},
+                     1,
+                     {"--set drive={shape: sine, amplitude: 1e-3, amplitude: 2e-3, frequency: 50}: "
+                      "duplicate key drive.amplitude",
+                      "(got '2e-3')"}},
+          // Issue 15, item 7.
+          BadCommand{
+              "set_averaging_never_ends",
+              {"SCENE", "--check", "--set", "run.averaging=1e300"},
+              1,
+              {"--set run.averaging=1e300: run.averaging makes the run end at t = 1e+300 s"}}),
       [](const ::testing::TestParamInfo<BadCommand> &info) { return info.param.name; });
 
   // Data files and snapshots that parse as scenes but hold bad states.
@@ -296,6 +372,156 @@ namespace {
     const ProgramResult r = run({scene_path, "--restart", dir + "/bad.snapshot"});
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("bad.snapshot:1: not an annulus-edmd snapshot of format 1"),
+              std::string::npos)
+        << r.err;
+  }
+
+  // Issue 15, item 13: a snapshot of another scene (other grains) or with a
+  // collision in the future was taken; a huge count allocated gigabytes.
+  // Each is refused, naming the snapshot's line and the value.
+  class BadSnapshotTest : public BadStateTest {
+   protected:
+    // The snapshot of the small scene at t = 0.03 s, its lines.
+    std::vector<std::string> snapshot_lines()
+    {
+      EXPECT_EQ(run({scene_path, "-q", "-o", dir + "/first", "--set", "run.averaging=0.01"}).status,
+                0);
+      return lines_of(dir + "/first/final.snapshot");
+    }
+    // The small scene restarted from the lines (with --set options).
+    ProgramResult restart(const std::vector<std::string> &lines,
+                          std::vector<std::string> options = {})
+    {
+      std::string text;
+      for (const auto &l : lines) text += l + "\n";
+      write_text(dir + "/edited.snapshot", text);
+      std::vector<std::string> args{scene_path, "--check", "--restart", dir + "/edited.snapshot"};
+      args.insert(args.end(), options.begin(), options.end());
+      return run(args);
+    }
+    void expect_refused(const ProgramResult &r, const std::vector<std::string> &expected)
+    {
+      EXPECT_EQ(r.status, 1);
+      EXPECT_EQ(r.err.rfind("annulus-edmd: error: ", 0), 0u) << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      for (const auto &text : expected)
+        EXPECT_NE(r.err.find(text), std::string::npos) << "'" << text << "' not in: " << r.err;
+    }
+    // Word k of line n (1-based) replaced.
+    static std::vector<std::string> with_word(std::vector<std::string> lines, int n, int k,
+                                              const std::string &word)
+    {
+      std::istringstream in(lines[n - 1]);
+      std::vector<std::string> words;
+      for (std::string w; in >> w;) words.push_back(w);
+      words.at(k) = word;
+      std::string line;
+      for (const auto &w : words) line += (line.empty() ? "" : " ") + w;
+      lines[n - 1] = line;
+      return lines;
+    }
+  };
+
+  TEST_F(BadSnapshotTest, TheSnapshotItselfIsAccepted)
+  {
+    const ProgramResult r = restart(snapshot_lines());
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("# restart: from " + dir + "/edited.snapshot at t = 0.03 s"),
+              std::string::npos)
+        << r.out;
+  }
+
+  TEST_F(BadSnapshotTest, AnotherDiameterIsRefused)
+  {
+    expect_refused(restart(snapshot_lines(), {"--set", "grains.diameter=0.0049"}),
+                   {"edited.snapshot:2: the snapshot's grains have diameter 0.005 m, the scene's "
+                    "grains.diameter (--set grains.diameter=0.0049) differs",
+                    "a snapshot continues the scene that wrote it",
+                    "(got '0x1.47ae147ae147bp-8')"});
+  }
+
+  TEST_F(BadSnapshotTest, AnotherMassIsRefused)
+  {
+    expect_refused(restart(snapshot_lines(), {"--set", "grains.mass=2e-4"}),
+                   {"edited.snapshot:2: the snapshot's grains have mass 0.0001874 kg, the scene's "
+                    "grains.mass (--set grains.mass=2e-4) differs"});
+  }
+
+  TEST_F(BadSnapshotTest, ABoxIsNotAnAnnulus)
+  {
+    expect_refused(restart(with_word(snapshot_lines(), 2, 1, "box")),
+                   {"edited.snapshot:2: the snapshot is of a periodic box, the scene's domain.type",
+                    "(got 'box')"});
+  }
+
+  TEST_F(BadSnapshotTest, ACollisionInTheFutureIsRefused)
+  {
+    // Particle 3's last collision at t = 1024 s, after the snapshot's 0.03 s.
+    expect_refused(restart(with_word(snapshot_lines(), 10, 7, "0x1p+10")),
+                   {"edited.snapshot:10: particle 3: its last collision, at 1024 s, is after the "
+                    "snapshot time 0.03 s",
+                    "(got '0x1p+10')"});
+  }
+
+  TEST_F(BadSnapshotTest, ALocalClockInTheFutureIsRefused)
+  {
+    expect_refused(
+        restart(with_word(snapshot_lines(), 7, 6, "0x1p+0")),
+        {"edited.snapshot:7: particle 0: its local clock 1 s is after the snapshot time"});
+  }
+
+  TEST_F(BadSnapshotTest, ANonFinitePositionIsRefused)
+  {
+    expect_refused(
+        restart(with_word(snapshot_lines(), 8, 0, "nan")),
+        {"edited.snapshot:8: a position, velocity or local clock must be finite", "(got 'nan')"});
+  }
+
+  TEST_F(BadSnapshotTest, AHugeCountIsRefusedBeforeAllocating)
+  {
+    expect_refused(
+        restart(with_word(snapshot_lines(), 6, 1, "1000000000000")),
+        {"edited.snapshot:6: the count must be at most 100000000", "(got '1000000000000')"});
+  }
+
+  TEST_F(BadSnapshotTest, ALargeCountOfAShortFileFailsWithoutAllocating)
+  {
+    // 10^8 grains announced, 50 given: the reading fails at line 57 having
+    // allocated for the lines read (a reservation of at most 2^20).
+    expect_refused(restart(with_word(snapshot_lines(), 6, 1, "100000000")),
+                   {"edited.snapshot:", "expected a number (got 'fields')"});
+  }
+
+  TEST_F(BadSnapshotTest, AnotherGrainCountIsRefused)
+  {
+    auto lines = snapshot_lines();
+    lines = with_word(lines, 6, 1, "49");
+    lines.erase(lines.begin() + 6);    // particle 0
+    expect_refused(restart(lines), {"the snapshot holds 49 grains, the scene 50 (grains.count)"});
+  }
+
+  // Format 1, written by earlier versions (no grains line, no fields): read,
+  // and the log says what it cannot check.
+  TEST_F(BadSnapshotTest, AFormatOneSnapshotIsStillRead)
+  {
+    auto lines = snapshot_lines();
+    lines[0] = "annulus-edmd snapshot 1";
+    lines.erase(lines.begin() + 1);    // the grains line
+    while (lines.back().rfind("0x", 0) != 0 && lines.back().rfind("-0x", 0) != 0) lines.pop_back();
+    const ProgramResult r = restart(lines);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("a snapshot of format 1: its grains are not checked"), std::string::npos)
+        << r.out;
+  }
+
+  TEST_F(BadStateTest, AHugeAtomCountIsRefusedBeforeAllocating)
+  {
+    std::string text = data_text();
+    text.replace(text.find("50 atoms"), 8, "1000000000000 atoms");
+    const ProgramResult r = run_with_data(text);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("state.data:3: the number of atoms must be from 1 to 100000000 (got "
+                         "'1000000000000')"),
               std::string::npos)
         << r.err;
   }

@@ -108,6 +108,16 @@ namespace {
     expect_same_motion(read_data_file(dir + "/lammps.data").particles, grains);
   }
 
+  SnapshotFile of_grains(const Snapshot &s)
+  {
+    SnapshotFile file;
+    file.state = s;
+    file.has_grains = true;
+    file.diameter = 0.005;
+    file.mass = 1.874e-4;
+    return file;
+  }
+
   TEST(Snapshot, RoundTripIsBitwise)
   {
     const auto dir = scratch_dir();
@@ -134,7 +144,7 @@ namespace {
       p.collisions = 42 + i;
       s.particles.push_back(p);
     }
-    write_snapshot(dir + "/s.snapshot", s);
+    write_snapshot(dir + "/s.snapshot", of_grains(s));
     const Snapshot back = read_snapshot(dir + "/s.snapshot");
     EXPECT_EQ(std::memcmp(&back.time, &s.time, sizeof s.time), 0);
     EXPECT_EQ(std::memcmp(&back.tallies, &s.tallies, sizeof s.tallies), 0);
@@ -144,20 +154,81 @@ namespace {
       EXPECT_EQ(std::memcmp(&back.particles[i], &s.particles[i], sizeof(ParticleState)), 0) << i;
   }
 
-  TEST(Snapshot, TruncatedFileNamesTheMissingLine)
+  // Issue 15, items 6 and 13: the snapshot carries its grains and the
+  // fields' averaging window, every value bitwise.
+  TEST(Snapshot, GrainsAndFieldWindowRoundTripBitwise)
   {
     const auto dir = scratch_dir();
     Snapshot s;
-    s.particles.resize(2);
-    write_snapshot(dir + "/s.snapshot", s);
+    s.time = 0.5;
+    s.particles.resize(1);
+    SnapshotFile file = of_grains(s);
+    file.domain = Domain::PeriodicBox;
+    file.mass = 1.0 / 3.0;
+    FieldWindowState w;
+    w.signature = "grid 2 1 4 weighting centre";
+    w.samples = 7;
+    w.samples_in_block = 1;
+    w.current_block = {0.0, -0.0, 1e-300, 1.0 / 7.0};
+    w.blocks = {{1, 2, 3, 4}, {0.1, 0.2, 0.3, -5e-324}, {0, 0, 0, 0}};
+    w.sector_counts = {3, 0, 1, 2};
+    file.fields = w;
+    write_snapshot(dir + "/s.snapshot", file);
+    const SnapshotFile back = read_snapshot_file(dir + "/s.snapshot");
+    EXPECT_TRUE(back.has_grains);
+    EXPECT_EQ(back.domain, Domain::PeriodicBox);
+    EXPECT_EQ(back.diameter, 0.005);
+    EXPECT_EQ(back.mass, 1.0 / 3.0);
+    ASSERT_TRUE(back.fields.has_value());
+    EXPECT_EQ(back.fields->signature, w.signature);
+    EXPECT_EQ(back.fields->samples, 7);
+    EXPECT_EQ(back.fields->samples_in_block, 1);
+    auto bitwise = [](const std::vector<double> &a, const std::vector<double> &b) {
+      return a.size() == b.size() &&
+             std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    };
+    EXPECT_TRUE(bitwise(back.fields->current_block, w.current_block));
+    ASSERT_EQ(back.fields->blocks.size(), 3u);
+    for (int b = 0; b < 3; b++) EXPECT_TRUE(bitwise(back.fields->blocks[b], w.blocks[b])) << b;
+    EXPECT_TRUE(bitwise(back.fields->sector_counts, w.sector_counts));
+  }
+
+  // A snapshot is written whole: without its end line it was cut.
+  TEST(Snapshot, AFileWithoutItsEndIsTruncated)
+  {
+    const auto dir = scratch_dir();
+    Snapshot s;
+    s.particles.resize(1);
+    write_snapshot(dir + "/s.snapshot", of_grains(s));
     std::string text = read_text(dir + "/s.snapshot");
-    text.erase(text.rfind('\n', text.size() - 2) + 1);    // drop the last particle
+    text.erase(text.rfind("end\n"));
     write_text(dir + "/cut.snapshot", text);
     try {
       read_snapshot(dir + "/cut.snapshot");
       FAIL() << "a truncated snapshot was read";
     } catch (const InputError &e) {
-      EXPECT_NE(std::string(e.what()).find("cut.snapshot:7: the snapshot is truncated"),
+      EXPECT_NE(std::string(e.what()).find("cut.snapshot:8: the snapshot is truncated"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+
+  TEST(Snapshot, TruncatedFileNamesTheMissingLine)
+  {
+    const auto dir = scratch_dir();
+    Snapshot s;
+    s.particles.resize(2);
+    write_snapshot(dir + "/s.snapshot", of_grains(s));
+    std::string text = read_text(dir + "/s.snapshot");
+    std::size_t cut = 0;    // after line 7, the first particle
+    for (int line = 0; line < 7; line++) cut = text.find('\n', cut) + 1;
+    text.erase(cut);
+    write_text(dir + "/cut.snapshot", text);
+    try {
+      read_snapshot(dir + "/cut.snapshot");
+      FAIL() << "a truncated snapshot was read";
+    } catch (const InputError &e) {
+      EXPECT_NE(std::string(e.what()).find("cut.snapshot:8: the snapshot is truncated"),
                 std::string::npos)
           << e.what();
     }

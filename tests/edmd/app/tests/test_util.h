@@ -7,10 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace annulus::edmd::app::testing {
@@ -67,6 +72,53 @@ inline ProgramResult run(const std::vector<std::string> &args)
   std::ostringstream out, err;
   const int status = run_program(static_cast<int>(argv.size()), argv.data(), out, err);
   return {status, out.str(), err.str()};
+}
+
+// The program as a process of its own (to be killed): stdout to /dev/null,
+// stderr to err_path. Returns its pid.
+inline pid_t start_program(const std::vector<std::string> &args, const std::string &err_path)
+{
+  std::vector<std::string> words{ANNULUS_EDMD_EXECUTABLE};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char *> argv;
+  for (auto &w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(err, 2);
+    dup2(null, 1);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// The exit status of a started program, 128 + N when signal N ended it.
+inline int wait_program(pid_t pid)
+{
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Waits until the log of a started program has a row at time >= t; false
+// when the program ended first (or after a minute).
+inline bool wait_for_log_row(const std::string &log, double t, pid_t pid)
+{
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (std::chrono::steady_clock::now() < give_up) {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+      if (std::stod(line) >= t) return true;
+    }
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
 }
 
 // A small valid annulus scene; tests replace single lines of it.

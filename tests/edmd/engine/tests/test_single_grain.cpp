@@ -137,6 +137,88 @@ namespace {
     EXPECT_LT(engine.max_overlap_seen(), 1e-12);
   }
 
+  // The impacts of a ball of `c`, dropped from 1.5 sigma.
+  std::vector<Impact> impacts_of(const EngineConfig &c, int count)
+  {
+    Engine engine(c, ball_at(1.5 * kSigma, 0.0));
+    return next_impacts(engine, count);
+  }
+
+  // Issue 15, item 12: a drive phase of 1e17 rad was used as given, and the
+  // drive's clock (f t + phase / 2 pi, 1.6e16 cycles) resolved no time at
+  // all. BaseDrive reduces the phase modulo 2 pi: the run is exactly the run
+  // of the remainder.
+  TEST_P(BaseShapes, AHugePhaseRunsLikeItsRemainder)
+  {
+    EngineConfig huge = single_ball(GetParam(), 0.05 * kSigma, 0.5);
+    huge.drive = BaseDrive(GetParam(), 0.05 * kSigma, 50.0, 1e17);
+    EngineConfig remainder = huge;
+    remainder.drive = BaseDrive(GetParam(), 0.05 * kSigma, 50.0, std::fmod(1e17, 2.0 * M_PI));
+    EXPECT_GE(huge.drive.phase(), 0.0);
+    EXPECT_LT(huge.drive.phase(), 2.0 * M_PI);
+    const auto a = impacts_of(huge, 200), b = impacts_of(remainder, 200);
+    ASSERT_EQ(a.size(), 200u);
+    ASSERT_EQ(b.size(), 200u);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].time, b[k].time) << "impact " << k;
+      ASSERT_EQ(a[k].speed, b[k].speed) << "impact " << k;
+    }
+  }
+
+  // The engine follows the drive's time origin (its sawtooth and ramp pieces
+  // were found from t, not t - t0): the drive with its origin a quarter
+  // period later is the drive with its phase a quarter cycle earlier.
+  TEST_P(BaseShapes, FollowsTheDrivesTimeOrigin)
+  {
+    const double f = 64.0, t0 = 1.0 / 256.0;    // a quarter period, exact
+    EngineConfig later = single_ball(GetParam(), 0.05 * kSigma, 0.5);
+    later.drive = BaseDrive(GetParam(), 0.05 * kSigma, f, 0.0, 0.0, t0);
+    EngineConfig earlier = later;
+    earlier.drive = BaseDrive(GetParam(), 0.05 * kSigma, f, -0.5 * M_PI);
+    // Every impact on the base, moving up from it.
+    Engine engine(later, ball_at(1.5 * kSigma, 0.0));
+    std::vector<Impact> a;
+    std::uint64_t seen = 0;
+    while (a.size() < 100) {
+      ASSERT_FALSE(engine.run_until(kInf, 1));
+      if (engine.tallies().base_collisions == seen) continue;
+      seen = engine.tallies().base_collisions;
+      const double t = engine.time();
+      const ParticleState p = engine.state_now()[0];
+      a.push_back({t, p.vz});
+      ASSERT_NEAR(p.z, later.drive.position(t) + 0.5 * kSigma, 1e-12 * kSigma) << a.size();
+      ASSERT_GT(p.vz - later.drive.velocity(t), 0.0) << a.size();
+    }
+    // The same impacts as the earlier phase's, while the two clocks' round-off
+    // has not grown (the sine's bounces amplify it).
+    const auto b = impacts_of(earlier, 20);
+    ASSERT_EQ(b.size(), 20u);
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      EXPECT_NEAR(a[k].time, b[k].time, 1e-9) << "impact " << k;
+      EXPECT_NEAR(a[k].speed, b[k].speed, 1e-9) << "impact " << k;
+    }
+    EXPECT_LT(engine.max_overlap_seen(), 1e-12);
+  }
+
+  // A start where the drive's clock no longer resolves its period (here
+  // 5e8 periods from its origin, beyond BaseDrive::kMaxClockPeriods) is
+  // refused, naming the drive's clock.
+  TEST(SingleBall, AStartBeyondTheDrivesClockIsRefused)
+  {
+    const EngineConfig c = single_ball(DriveShape::Sawtooth, 0.05 * kSigma, 0.5);
+    Snapshot far;
+    far.time = 1e7;
+    far.particles = ball_at(1.5 * kSigma, 0.0);
+    far.particles[0].t_local = far.time;
+    try {
+      Engine engine(c, far);
+      FAIL() << "the engine started at t = 1e7 s";
+    } catch (const std::invalid_argument &e) {
+      EXPECT_NE(std::string(e.what()).find("the drive's clock reads"), std::string::npos)
+          << e.what();
+    }
+  }
+
   INSTANTIATE_TEST_SUITE_P(Drives, BaseShapes,
                            ::testing::Values(DriveShape::Sawtooth, DriveShape::Ramp,
                                              DriveShape::Sine));
