@@ -10,7 +10,11 @@ with the engine (2 s of averaging in 20 blocks), then
    message naming the problem: a criterion value out of range (naming the
    keyword and the value), wall bands wider than half the grid, blocks out
    of range or malformed, a format-1 file, a missing FILE.blocks, a
-   truncated FILE.blocks, a missing path, a directory without fields.txt.
+   truncated FILE.blocks, a missing path, a directory without fields.txt;
+4. a set mixed from two writings (issue 15, item 4: a writer killed between
+   its renames, or two runs writing one FILE) is refused by both readers:
+   annulus-rolls for a FILE.blocks, tools/annulus-plot for a FILE.z, each
+   naming the file whose header differs.
 
     test_annulus_rolls.py BUILD_DIR SCENE WORK_DIR
 """
@@ -123,6 +127,38 @@ def main(argv):
         check(done.returncode == status and message in done.stderr,
               f"{' '.join(os.path.basename(a) for a in args)}: exit {done.returncode}, "
               f"{done.stderr.strip()[:150]}")
+    # 4. A set mixed from two writings: a companion whose samples line is
+    # that of another writing.
+    mixed = os.path.join(work, "mixed", "fields.txt")
+    os.makedirs(os.path.dirname(mixed))
+    for suffix in ("", ".z", ".r", ".rolls", ".blocks"):
+        if os.path.exists(fields + suffix):
+            shutil.copy(fields + suffix, mixed + suffix)
+
+    def other_writing(path):
+        with open(path) as f:
+            lines = f.read().splitlines(keepends=True)
+        at = next(k for k, line in enumerate(lines) if line.startswith("# samples: "))
+        words = lines[at].split()
+        words[2] = str(int(words[2]) - 1000)
+        lines[at] = " ".join(words) + "\n"
+        with open(path, "w") as f:
+            f.writelines(lines)
+
+    other_writing(mixed + ".blocks")
+    done = run([rolls, mixed])
+    check(done.returncode == 1 and "fields.txt.blocks" in done.stderr
+          and "samples" in done.stderr,
+          f"a FILE.blocks of another writing: exit {done.returncode}, {done.stderr.strip()[:200]}")
+    shutil.copy(fields + ".blocks", mixed + ".blocks")
+    other_writing(mixed + ".z")
+    plot = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools",
+                        "annulus-plot")
+    done = run([sys.executable, plot, "--out", os.path.join(work, "mixed"), mixed])
+    check(done.returncode != 0 and "fields.txt.z" in done.stderr
+          and "not written together" in done.stderr,
+          f"a FILE.z of another writing: exit {done.returncode}, {done.stderr.strip()[-200:]}")
+
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1
