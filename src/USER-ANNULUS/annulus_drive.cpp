@@ -96,7 +96,7 @@ std::string BaseDrive::clock_problem(double t) const
          " periods since its time origin " + number(time_origin_) + ", beyond the " +
          number(kMaxClockPeriods) +
          " within which a double resolves 1e-9 of a period: the base would move in coarse "
-         "jumps or freeze; move the time origin closer to the simulation time";
+         "jumps or freeze; a run must stay within that many periods of the drive's time origin";
 }
 
 double BaseDrive::cycle_fraction(double t) const

@@ -4,11 +4,13 @@
 #include "annulus_modes.h"
 #include "annulus_output_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -414,6 +416,27 @@ std::string field_files_problem(const std::string &path, bool modes)
     if (!problem.empty()) return file == path ? problem : file + ": " + problem;
   }
   return "";
+}
+
+std::vector<std::string> field_file_destinations(const std::string &path,
+                                                 const std::string &fallback_name)
+{
+  namespace fs = std::filesystem;
+  std::vector<std::string> destinations{path};
+  std::error_code ec;
+  const fs::path absolute_file = fs::absolute(path, ec).lexically_normal();
+  std::vector<fs::path> directories;
+  const fs::path cwd = fs::current_path(ec);
+  if (!ec) directories.push_back(cwd);
+  const fs::path tmp = fs::temp_directory_path(ec);
+  if (!ec) directories.push_back(tmp);
+  for (const fs::path &directory : directories) {
+    const std::string fallback = (directory / fallback_name).lexically_normal().string();
+    if (fallback != absolute_file.string() &&
+        std::find(destinations.begin(), destinations.end(), fallback) == destinations.end())
+      destinations.push_back(fallback);
+  }
+  return destinations;
 }
 
 FieldFilesWritten write_field_files_to_first(const std::vector<std::string> &paths,

@@ -98,6 +98,12 @@ struct FieldFilesWritten {
   std::vector<std::string> failures;    // why each path before it (or every one) failed
 };
 
+// Where a set goes: FILE, then the fallbacks of a writing that fails,
+// fallback_name in the working directory and in the system's temporary
+// directory ($TMPDIR, else /tmp), each once and none the same as FILE.
+std::vector<std::string> field_file_destinations(const std::string &path,
+                                                 const std::string &fallback_name);
+
 // Writes the whole set to the first of `paths` that takes it (a fallback when
 // FILE cannot be written): never half a set in one place.
 FieldFilesWritten write_field_files_to_first(const std::vector<std::string> &paths,

@@ -177,22 +177,9 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
       on_first_rank(comm->me == 0 ? annulus::field_files_problem(path, modes()) : "");
   if (!problem.empty())
     error->all(FLERR, 6, "Fix annulus/ave: cannot write file '{}': {}", path, problem);
-  // The fallbacks of a writing that fails, fixed now: the working directory
-  // and the system's temporary directory, named after the fix ID.
-  destinations.push_back(path);
-  namespace fs = std::filesystem;
-  const std::string fallback = "annulus-ave-" + std::string(id) + ".txt";
-  std::error_code ec;
-  fs::path cwd = fs::current_path(ec);
-  if (!ec) destinations.push_back((cwd / fallback).string());
-  fs::path tmp = fs::temp_directory_path(ec);
-  if (!ec) destinations.push_back((tmp / fallback).string());
-  const fs::path absolute_file = fs::absolute(path, ec).lexically_normal();
-  for (std::size_t k = destinations.size(); k-- > 1;)
-    if (destinations[k] == absolute_file.string() ||
-        std::find(destinations.begin() + 1, destinations.begin() + k, destinations[k]) !=
-            destinations.begin() + k)
-      destinations.erase(destinations.begin() + k);
+  // The fallbacks of a writing that fails, fixed now (named after the fix
+  // ID, in the working directory and the system's temporary directory).
+  destinations = annulus::field_file_destinations(path, "annulus-ave-" + std::string(id) + ".txt");
 
   vector_flag = 1;
   size_vector = NUM_OUTPUTS;

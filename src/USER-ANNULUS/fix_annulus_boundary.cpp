@@ -555,7 +555,8 @@ void FixAnnulusBoundary::reset_dt()
    torque again, as with "run N pre no", which keeps the forces. Any other
    atom (the first run, an atom moved, given a velocity or inserted between
    runs, a changed time) is evaluated afresh, with its velocity taken as the
-   end-of-step velocity it is. A setup never changes a contact's history.
+   end-of-step velocity it is. A setup changes no contact's history, but
+   forgets the contact of an atom moved out of it between runs.
 ------------------------------------------------------------------------- */
 
 const std::vector<int> &FixAnnulusBoundary::begin_contacts()

@@ -101,7 +101,7 @@ class FixAnnulusBoundary : public Fix {
   // the last rebuild cannot touch one now; rebuilt when LAMMPS reneighbors,
   // every step when its neighbor settings give no such bound). At the setup
   // of a run it re-applies the force of the last step to the atoms whose
-  // state is the one that step left (see run_boundary_replay()).
+  // state is the one that step left (see "Run boundaries" in the .cpp).
   const std::vector<int> &begin_contacts();
   // True when local atom i is within `margin` of touching a surface of the
   // fix (or has crossed one), wherever the surfaces move before the next

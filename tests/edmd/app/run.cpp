@@ -276,23 +276,54 @@ namespace {
     // continue one): the field files give its start.
     void start_window_at(double t) { window_start_ = t; }
 
-    // Writes the files when there was a sample; returns the log's note. The
-    // accumulator then holds the block being filled too: the last call.
-    std::string write(double time)
+    // The outcome of write(): the log's note, and when the set could not be
+    // written to output.fields, why and where it went instead.
+    struct Written {
+      std::string note;
+      std::string fallback;    // empty when the set is at output.fields
+    };
+
+    // Writes the files when there was a sample. The accumulator then holds
+    // the block being filled too: the last call. A set that cannot be
+    // written to output.fields goes whole to the first fallback that takes
+    // it (issue 15, item 3: the averages are kept), as fix annulus/ave
+    // does; throws when none does.
+    Written write(double time)
     {
-      if (samples_ == 0) return "fields: no sample in this run, no field file written";
+      if (samples_ == 0) return {"fields: no sample in this run, no field file written", ""};
       if (in_block_ > 0) commit(current_, in_block_);
       in_block_ = 0;
       FieldFileSettings settings = field_file_settings(scene_);
       settings.time = time;
       settings.window_start = window_start_;
       const FieldAnalysis analysis = analyse_fields(accumulator_, settings, sector_counts_);
-      write_field_files(scene_.output.fields, accumulator_, analysis, settings);
-      return "fields: " + std::to_string(accumulator_.samples()) + " samples, " +
-             std::to_string(accumulator_.complete_blocks()) + " blocks, rolls " +
-             roll_class_name(analysis.rolls.roll_class) + ", order parameter " +
-             format_number(analysis.rolls.order) + " +- " +
-             format_number(analysis.rolls.order_error) + ", written to " + scene_.output.fields;
+      const std::string &path = scene_.output.fields;
+      const std::vector<std::string> destinations =
+          field_file_destinations(path, "annulus-edmd-" + std::to_string(getpid()) + "-" +
+                                            fs::path(path).filename().string());
+      const FieldFilesWritten written =
+          write_field_files_to_first(destinations, accumulator_, analysis, settings);
+      std::string failures;
+      for (const std::string &failure : written.failures)
+        failures += (failures.empty() ? "" : "; ") + failure;
+      if (written.index < 0)
+        throw std::runtime_error("the averages of " + std::to_string(accumulator_.samples()) +
+                                 " samples are lost: " + failures);
+      const std::string &where = destinations[written.index];
+      Written result;
+      result.note = "fields: " + std::to_string(accumulator_.samples()) + " samples, " +
+                    std::to_string(accumulator_.complete_blocks()) + " blocks, rolls " +
+                    roll_class_name(analysis.rolls.roll_class) + ", order parameter " +
+                    format_number(analysis.rolls.order) + " +- " +
+                    format_number(analysis.rolls.order_error) + ", written to " + where;
+      if (written.index > 0) {
+        std::string set;
+        for (const std::string &file : field_file_paths(where, scene_.binning.sectors > 1))
+          set += (set.empty() ? "" : " ") + file;
+        result.fallback = failures + "; the field files were written to " + where +
+                          " instead (the whole set: " + set + ")";
+      }
+      return result;
     }
 
    private:
@@ -877,12 +908,19 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   if (!o.data_file.empty())
     write_output(scene, "output.data_file",
                  [&] { write_data_file(o.data_file, scene.engine, engine->state_now(), t_end); });
+  std::string fallback;
   if (fields) {
-    std::string note;
-    write_output(scene, "output.fields", [&] { note = fields->write(engine->time()); });
-    log.comment(note);
+    FieldSampler::Written written;
+    write_output(scene, "output.fields", [&] { written = fields->write(engine->time()); });
+    log.comment(written.note);
+    fallback = written.fallback;
   }
   log.comment(end_note(*engine));
+  // The run is complete and its averages kept, but not where the scene
+  // says: a script must not take the run for a success.
+  if (!fallback.empty())
+    throw std::runtime_error(
+        scene.key_message("output.fields", "could not be written: " + fallback));
 }
 
 }    // namespace annulus::edmd::app

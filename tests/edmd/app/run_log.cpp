@@ -1,5 +1,7 @@
 #include "run_log.h"
 
+#include "annulus_output_file.h"
+
 #include <cerrno>
 #include <cinttypes>
 #include <cstdio>
@@ -28,8 +30,10 @@ RunLog::RunLog(const std::string &path, std::ostream *echo,
     file_ = fdopen(fd, "w");
     if (!file_) close(fd);
   } else {
-    // In place: a device stays a device, a symlink is written through.
-    file_ = std::fopen(path.c_str(), "w");
+    // In place: a device stays a device, a symlink is written through; an
+    // open file named through /proc (/dev/stdout) is appended to, as
+    // annulus::OutputFile does, so that other outputs sent there stay.
+    file_ = std::fopen(path.c_str(), annulus::is_special_file(path) ? "a" : "w");
   }
   if (!file_) fail(errno);
 }

@@ -109,6 +109,53 @@ namespace {
     EXPECT_NE(logged.find("# end: "), std::string::npos);
   }
 
+  // Issue 15, item 3: a field set that cannot be written at the end of the
+  // run (here /dev/full: "No space left on device", which no check before
+  // the run can foresee) lost the averages. The whole set now goes to the
+  // fallback in the working directory, and the run says so and exits 1.
+  TEST(RunOutputs, AFieldSetThatCannotBeWrittenGoesToAFallback)
+  {
+    const auto dir = scratch_dir();
+    const std::string scene = write_text(dir + "/scene.yaml", small_scene());
+    const fs::path previous = fs::current_path();
+    fs::current_path(dir);
+    const ProgramResult r =
+        run({scene, "-q", "-o", dir + "/out", "--set", "output.fields=/dev/full"});
+    fs::current_path(previous);
+    EXPECT_EQ(r.status, 1);
+    const std::string fallback = dir + "/annulus-edmd-" + std::to_string(getpid()) + "-full";
+    EXPECT_NE(r.err.find("output.fields could not be written"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("written to " + fallback + " instead"), std::string::npos) << r.err;
+    const std::string fields = read_text(fallback);
+    EXPECT_NE(fields.find("# samples: 20 blocks: 4"), std::string::npos) << fields.substr(0, 600);
+    for (const char *companion : {".z", ".r", ".rolls", ".blocks"})
+      EXPECT_TRUE(fs::is_regular_file(fallback + companion)) << companion;
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+    EXPECT_NE(read_text(dir + "/out/log.edmd").find("written to " + fallback), std::string::npos);
+  }
+
+  // Outputs sent to /dev/stdout are appended, the log included: with stdout
+  // redirected to a file, the log wrote from the file's start over what the
+  // others had added (the snapshot's first lines were lost).
+  TEST(RunOutputs, OutputsToStdoutAreAppended)
+  {
+    const auto dir = scratch_dir();
+    const std::string scene = write_text(dir + "/scene.yaml", small_scene());
+    const std::string out = dir + "/stdout.txt";
+    const pid_t pid =
+        start_program({scene, "-q", "-o", dir + "/out", "--set", "output.log=/dev/stdout", "--set",
+                       "output.snapshot=/dev/stdout", "--set", "output.fields=none"},
+                      dir + "/err.txt", out);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(dir + "/err.txt");
+    const std::string text = read_text(out);
+    EXPECT_NE(text.find("annulus-edmd snapshot 2"), std::string::npos) << text.substr(0, 300);
+    EXPECT_NE(text.find("# end: "), std::string::npos);
+    EXPECT_LT(text.find("# annulus-edmd: "), text.find("annulus-edmd snapshot 2"));
+  }
+
   // A FIFO that nobody reads would block the run: refused with the reason.
   TEST(RunOutputs, AFifoWithoutAReaderIsRefused)
   {

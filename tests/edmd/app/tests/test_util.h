@@ -74,9 +74,10 @@ inline ProgramResult run(const std::vector<std::string> &args)
   return {status, out.str(), err.str()};
 }
 
-// The program as a process of its own (to be killed): stdout to /dev/null,
-// stderr to err_path. Returns its pid.
-inline pid_t start_program(const std::vector<std::string> &args, const std::string &err_path)
+// The program as a process of its own (to be killed): stdout to out_path
+// (made anew, as a shell's '>' does), stderr to err_path. Returns its pid.
+inline pid_t start_program(const std::vector<std::string> &args, const std::string &err_path,
+                           const std::string &out_path = "/dev/null")
 {
   std::vector<std::string> words{ANNULUS_EDMD_EXECUTABLE};
   words.insert(words.end(), args.begin(), args.end());
@@ -86,9 +87,9 @@ inline pid_t start_program(const std::vector<std::string> &args, const std::stri
   const pid_t pid = fork();
   if (pid == 0) {
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = open("/dev/null", O_WRONLY);
+    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(err, 2);
-    dup2(null, 1);
+    dup2(out, 1);
     execv(argv[0], argv.data());
     _exit(127);
   }
