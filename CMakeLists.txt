@@ -1,8 +1,9 @@
 # USER-ANNULUS: a LAMMPS plugin package for vibrated annular granular beds.
 #
-# Configure with no options to bootstrap LAMMPS 4 Feb 2025 from Debian's source
-# package (cached under ~/.cache/user-annulus), or point it at an existing
-# LAMMPS build with -D LAMMPS_BINARY_DIR=... (and -D LAMMPS_SOURCE_DIR=...).
+# tools/setup.sh builds LAMMPS 4 Feb 2025 from Debian's source package (cached
+# under ~/.cache/user-annulus) and configures with it. By hand: point it at a
+# LAMMPS build with -D LAMMPS_BINARY_DIR=... (and -D LAMMPS_SOURCE_DIR=...), or
+# at an installed LAMMPS (cmake/AnnulusLammps.cmake).
 cmake_minimum_required(VERSION 3.16)
 project(USER-ANNULUS VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -16,64 +17,46 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(LAMMPS_BINARY_DIR "" CACHE PATH
-  "LAMMPS build directory holding liblammps.so; empty: bootstrap Debian's LAMMPS")
+  "LAMMPS build directory holding liblammps.so; empty: an installed LAMMPS (find_package)")
 set(LAMMPS_SOURCE_DIR "" CACHE PATH
-  "LAMMPS source tree (holding src/); empty: the one the LAMMPS build was made from")
-set(ANNULUS_LAMMPS_RELEASE "trixie" CACHE STRING
-  "Debian release whose LAMMPS the bootstrap builds: trixie (4 Feb 2025) or sid (newest)")
+  "LAMMPS source tree (holding src/); empty with LAMMPS_BINARY_DIR: the one that build was made from")
 option(ANNULUS_BUILD_TESTS "Build the test programs" ON)
+option(ANNULUS_WERROR "Turn the compiler's warnings on the project's code into errors (CI)" OFF)
+option(ANNULUS_SANITIZE
+  "Build with AddressSanitizer and UndefinedBehaviorSanitizer; only the LAMMPS-free programs can run so"
+  OFF)
+if(ANNULUS_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ANNULUS_SANITIZE)
+  # Stop at the first undefined behaviour instead of printing and going on.
+  set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${sanitize_flags})
+  add_link_options(${sanitize_flags})
+endif()
 
 # --- LAMMPS ---------------------------------------------------------------------
-set(lammps_build "${LAMMPS_BINARY_DIR}")
-set(lammps_source "${LAMMPS_SOURCE_DIR}")
-if(NOT lammps_build)
-  message(STATUS "Bootstrapping LAMMPS (${ANNULUS_LAMMPS_RELEASE}); a first build takes minutes")
-  execute_process(
-    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/lammps-bootstrap.sh" "${ANNULUS_LAMMPS_RELEASE}"
-    OUTPUT_VARIABLE lammps_cache OUTPUT_STRIP_TRAILING_WHITESPACE
-    RESULT_VARIABLE bootstrap_result)
-  if(NOT bootstrap_result EQUAL 0)
-    message(FATAL_ERROR "LAMMPS bootstrap failed (see the messages above)")
-  endif()
-  set(lammps_build "${lammps_cache}/build")
-  set(lammps_source "${lammps_cache}/source")
-endif()
-if(NOT EXISTS "${lammps_build}/CMakeCache.txt")
-  message(FATAL_ERROR "LAMMPS_BINARY_DIR=${lammps_build} is not a LAMMPS CMake build directory")
-endif()
-load_cache("${lammps_build}" READ_WITH_PREFIX LMP_
-  LAMMPS_SIZES lammps_SOURCE_DIR PKG_GRANULAR PKG_PLUGIN BUILD_MPI BUILD_SHARED_LIBS)
-if(NOT lammps_source)
-  get_filename_component(lammps_source "${LMP_lammps_SOURCE_DIR}/.." ABSOLUTE)
-endif()
-foreach(required PKG_GRANULAR PKG_PLUGIN BUILD_SHARED_LIBS BUILD_MPI)
-  if(NOT LMP_${required})
-    message(FATAL_ERROR "The LAMMPS build in ${lammps_build} needs ${required}=on")
-  endif()
-endforeach()
-find_library(LAMMPS_LIBRARY NAMES lammps PATHS "${lammps_build}" NO_DEFAULT_PATH REQUIRED)
-find_program(LAMMPS_EXECUTABLE NAMES lmp PATHS "${lammps_build}" NO_DEFAULT_PATH REQUIRED)
-string(TOUPPER "${LMP_LAMMPS_SIZES}" lammps_sizes)
-message(STATUS "LAMMPS build: ${lammps_build} (LAMMPS_${lammps_sizes})")
-message(STATUS "LAMMPS source: ${lammps_source}")
-
-find_package(MPI REQUIRED COMPONENTS CXX)
-add_library(lammps_shared SHARED IMPORTED)
-set_target_properties(lammps_shared PROPERTIES
-  IMPORTED_LOCATION "${LAMMPS_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${lammps_source}/src;${lammps_source}/src/GRANULAR"
-  INTERFACE_COMPILE_DEFINITIONS "LAMMPS_${lammps_sizes}"
-  INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
+include(cmake/AnnulusLammps.cmake)
 
 # --- the package ------------------------------------------------------------------
 add_subdirectory(src/USER-ANNULUS)
 # tools/annulus-rolls: the roll analysis of written field files.
 add_subdirectory(tools/rolls)
+# annulus-edmd, the reference event-driven hard-sphere engine (kept under
+# tests/edmd, where its physics tests are), built with or without the tests.
+add_subdirectory(tests/edmd)
 
-# A launcher of the LAMMPS executable that auto-loads the plugin.
+# A launcher of the LAMMPS executable that auto-loads the plugin, for the
+# build tree and, installed beside annulus-edmd, for the installed plugin
+# (found from the launcher's own directory, wherever the prefix).
+include(GNUInstallDirs)
+set(annulus_plugin_dir "${CMAKE_BINARY_DIR}/plugin")
 configure_file(tools/lmp-annulus.in "${CMAKE_BINARY_DIR}/lmp-annulus" @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
   WORLD_READ WORLD_EXECUTE)
+set(annulus_plugin_dir "$(dirname \"$0\")/../${CMAKE_INSTALL_LIBDIR}/user-annulus/plugin")
+configure_file(tools/lmp-annulus.in "${CMAKE_BINARY_DIR}/install/lmp-annulus" @ONLY)
+install(PROGRAMS "${CMAKE_BINARY_DIR}/install/lmp-annulus" DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 if(ANNULUS_BUILD_TESTS)
   enable_testing()

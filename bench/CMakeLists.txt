@@ -1,3 +1,3 @@
 # Benchmark programs (never run by the tests). The engine's needs the
-# engine library, defined with the tests.
+# engine tests' reference scenes, defined with the tests.
 add_subdirectory(edmd)

@@ -3,15 +3,17 @@ one 5 mm glass bead at 0.3 m/s, Hooke or Hertz with the stiffnesses below,
 and the contact time of a configured restitution (Hooke closed form; Hertz
 from the scale-free impact equation). Imported by bench/restitution and
 bench/stress."""
+from __future__ import annotations
+
 import math
 
 RADIUS, MASS, SPEED = 0.0025, 1.874e-4, 0.3
 HOOKE_K, HERTZ_K = 1.0e5, 2.0e8
 
 
-def hertz_scaled_contact_time(alpha, h=1.0e-4):
+def hertz_scaled_contact_time(alpha: float, h: float = 1.0e-4) -> float:
     """Contact time of x'' = -x^1.5 - alpha x^0.25 x', x(0)=0, x'(0)=1 (RK4)."""
-    def acc(x, v):
+    def acc(x: float, v: float) -> float:
         x = max(x, 0.0)
         return -x ** 1.5 - alpha * x ** 0.25 * v
     x, v, t = 0.0, 1.0, 0.0
@@ -27,7 +29,7 @@ def hertz_scaled_contact_time(alpha, h=1.0e-4):
         x, v, t = xn, vn, t + h
 
 
-def contact_time(law, e):
+def contact_time(law: str, e: float) -> float:
     """Contact with a flat wall (m_eff = m); the curvature of the walls
     changes a Hertz contact's time a little, not a Hooke one's."""
     log_e = math.log(e)

@@ -2,7 +2,7 @@
 # Makes the kept outputs under the given directories free of this machine's
 # paths: the repository's own root (as given and as resolved) is removed from
 # every text file's lines, so that paths read relative to the repository
-# (e.g. "tests/edmd/scenes/showcase_A.yaml"). Field files hold no paths and
+# (e.g. "examples/scenes/showcase_A.yaml"). Field files hold no paths and
 # are left alone. Used by keep-results.sh and phase-map/run.sh.
 #   examples/scrub-paths.sh DIR...
 set -euo pipefail

@@ -5,12 +5,15 @@ include(GoogleTest)
 add_executable(test_core
   core/test_binning.cpp
   core/test_contact_maps.cpp
+  core/test_contact_step.cpp
   core/test_drive.cpp
   core/test_fields.cpp
   core/test_geometry.cpp
   core/test_modes.cpp
   core/test_output_file.cpp
-  core/test_rolls.cpp)
+  core/test_restart_layout.cpp
+  core/test_rolls.cpp
+  core/test_study.cpp)
 target_link_libraries(test_core PRIVATE annulus_core GTest::gtest_main)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
@@ -56,13 +59,23 @@ add_test(NAME mpi_tallies_2_ranks
 set_tests_properties(mpi_tallies_2_ranks PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 
-# The reference event-driven hard-sphere engine and its tests.
-add_subdirectory(edmd)
+# The tests of the reference event-driven hard-sphere engine and of its
+# program (built with the package, tests/edmd).
+add_subdirectory(edmd/engine/tests)
+add_subdirectory(edmd/app/tests)
 
 # annulus-rolls on field files of a short engine run: the file's own
 # analysis, parts of the window, directories, and its bad input.
 add_test(NAME annulus_rolls_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rolls/test_annulus_rolls.py
-          ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/edmd/scenes/monolayer.yaml
+          ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/annulus-rolls-files)
 set_tests_properties(annulus_rolls_files PROPERTIES TIMEOUT 300)
+
+# The Python package tools/annulus (docs/python.rst) on the field files of a
+# short engine run: the values as the file has them, mixed sets refused.
+add_test(NAME python_annulus_package
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_annulus_package.py
+          ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/python-annulus-package)
+set_tests_properties(python_annulus_package PROPERTIES TIMEOUT 300)

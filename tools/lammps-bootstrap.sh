@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Fetch, verify and build LAMMPS from Debian's source package, cached outside
 # the clone. Prints the cache directory (with source/ and build/) on stdout.
+# tools/setup.sh calls it and configures the project with that build; CMake
+# itself never fetches LAMMPS.
 #
 #   tools/lammps-bootstrap.sh [trixie|sid]
 #

@@ -26,7 +26,7 @@ using namespace annulus::edmd;
 
 namespace {
 
-constexpr double kSigma = 0.005, kInf = std::numeric_limits<double>::infinity();
+constexpr double kSigma = reference::kDiameter, kInf = std::numeric_limits<double>::infinity();
 
 bool use_wall_clock = false;
 
@@ -137,13 +137,14 @@ int main(int argc, char **argv)
   double first = 0.0;
   for (std::size_t n : sizes) {
     EngineConfig c = reference_annulus(0.302 * kSigma, 0.2, 0.6);
-    const double ri = 3.5, ro = 14.5, area = (ro * ro - ri * ri) * n / 2644.0;
-    c.outer_radius = std::sqrt(ri * ri + area) * kSigma;
+    const double ri = reference::kInnerRadiusDiameters, ro = reference::kOuterRadiusDiameters,
+                 area = (ro * ro - ri * ri) * n / 2644.0;
+    c.geometry = AnnulusGeometry(c.geometry.inner_radius(), std::sqrt(ri * ri + area) * kSigma);
     const Measurement m = run_scene("4 layers, wider annulus", c, n, settle, events);
     const double cost = m.seconds / m.events;
     if (first == 0.0) first = cost;
     std::printf("%26s   R_o = %.1f sigma; cost relative to N=661: %.2f\n", "",
-                c.outer_radius / kSigma, cost / first);
+                c.geometry.outer_radius() / kSigma, cost / first);
   }
   std::printf("\ncost per event vs N, deeper beds (N / 661 layers) in the reference annulus:\n");
   first = 0.0;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# USER-ANNULUS benchmark, monolayer scene (PHYSICS.md section 2), one MPI rank.
+# USER-ANNULUS benchmark, monolayer scene (docs/physics.rst section 2), one MPI rank.
 #
 #   bench/monolayer/run.sh [steps]          (default 100000 steps per timing)
 #

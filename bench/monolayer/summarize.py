@@ -12,11 +12,14 @@ OUTDIR/perf.<variant>.txt (perf report --children) and OUTDIR/cg.<variant>.txt
   3. the share of the loop taken by the boundary fixes alone (three methods).
 """
 
+from __future__ import annotations
+
 import glob
 import os
 import re
 import statistics
 import sys
+from typing import Any
 
 SECTIONS = ["Pair", "Neigh", "Comm", "Output", "Modify", "Other"]
 STOCK = ["stock_region", "stock_zcyl", "stock_wiggle"]
@@ -40,14 +43,14 @@ OTHER_FIXES = ["LAMMPS_NS::FixNVESphere::initial_integrate(int)",
 LOOP = "LAMMPS_NS::Verlet::run(int)"
 
 
-def mangle(name):
+def mangle(name: str) -> str:
     """Itanium mangling of the few LAMMPS_NS::Class::method(args) names used here."""
     m = re.fullmatch(r"LAMMPS_NS::(\w+)::(\w+)\((int)?\)", name)
     cls, meth, arg = m.group(1), m.group(2), m.group(3)
     return "_ZN9LAMMPS_NS%d%s%d%sE%s" % (len(cls), cls, len(meth), meth, "i" if arg else "v")
 
 
-def parse_log(path):
+def parse_log(path: str) -> dict[str, Any] | None:
     text = open(path).read()
     m = re.search(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", text, re.M)
     if not m:
@@ -74,14 +77,14 @@ def parse_log(path):
     return run
 
 
-def med_range(values, fmt="{:.3g}"):
+def med_range(values: list[float], fmt: str = "{:.3g}") -> str:
     if not values:
         return "n/a"
     return (fmt + " [" + fmt + " - " + fmt + "]").format(
         statistics.median(values), min(values), max(values))
 
 
-def spread(values):
+def spread(values: list[float]) -> str:
     if len(values) < 2:
         return ""
     med = statistics.median(values)
@@ -89,7 +92,7 @@ def spread(values):
                                                       100 * (max(values) - med) / med)
 
 
-def read_perf(path):
+def read_perf(path: str) -> dict[str, float]:
     """inclusive ('children') sample shares per mangled symbol; '#samples' the
     number of samples (event count of cpu-clock in ns / sampling period)"""
     shares = {}
@@ -107,7 +110,7 @@ def read_perf(path):
     return shares
 
 
-def read_callgrind(path):
+def read_callgrind(path: str) -> dict[str, float]:
     """inclusive instruction counts per demangled function"""
     counts = {}
     if not os.path.exists(path):
@@ -123,8 +126,16 @@ def read_callgrind(path):
     return counts
 
 
-def main(outdir):
-    runs, failed = {}, []
+# The runs by variant and round (parse_log's dictionaries), and the paired
+# throughput ratios (wall, cpu-adj.) of the package to each stock variant.
+Runs = dict[str, dict[int, dict[str, Any]]]
+Ratios = dict[str, tuple[list[float], list[float]]]
+
+
+def read_runs(outdir: str) -> tuple[Runs, list[str]]:
+    """The timed runs of outdir's log.VARIANT.ROUND files, and the files without a loop time."""
+    runs: Runs = {}
+    failed = []
     for path in glob.glob(os.path.join(outdir, "log.*.*")):
         m = re.fullmatch(r"log\.(\w+)\.(\d+)", os.path.basename(path))
         if not m:
@@ -134,12 +145,10 @@ def main(outdir):
             runs.setdefault(m.group(1), {})[int(m.group(2))] = run
         else:
             failed.append(os.path.basename(path))
-    order = [v for v in ["package"] + STOCK + ["null"] if v in runs] + \
-            sorted(v for v in runs if v not in LABELS)
-    if not order:
-        print("no timed runs in", outdir)
-        return 1
+    return runs, failed
 
+
+def print_header(outdir: str, runs: Runs, order: list[str], failed: list[str]) -> None:
     machine = os.path.join(outdir, "machine.txt")
     if os.path.exists(machine):
         print(open(machine).read().rstrip())
@@ -153,6 +162,8 @@ def main(outdir):
                                      max(len(r) for r in runs.values())))
     print()
 
+
+def print_timings(runs: Runs, order: list[str]) -> None:
     print("1. Timings per variant (wall-clock loop time as LAMMPS reports it; 'cpu-adj.' divides")
     print("   by LAMMPS's 'CPU use' = CPU time/wall time of the loop, i.e. removes time-slicing)")
     for v in order:
@@ -179,6 +190,8 @@ def main(outdir):
             print("    WARNING: the end state differs between rounds (%s): not all rounds ran "
                   "the same code" % ", ".join("%.9g" % x for x in vals))
 
+
+def print_ratios(runs: Runs) -> Ratios:
     print()
     print("2. Throughput ratio package / stock, paired by round (same start state, run back to")
     print("   back); median [min - max] over the rounds")
@@ -207,7 +220,10 @@ def main(outdir):
         else:
             verdict = "undecided at this noise (rounds range %.2f - %.2f)" % (min(vals), max(vals))
         print("  target >= 3x vs %s (identical scene): %s" % (s, verdict))
+    return ratios
 
+
+def print_fix_shares(outdir: str, runs: Runs, ratios: Ratios) -> None:
     print()
     print("3. Share of the loop time taken by the boundary fixes alone (base + walls),")
     print("   the package's two fixes vs the stock wall/gran fixes")
@@ -284,6 +300,19 @@ def main(outdir):
                    "NOT met by any method" if not below else "met only by " + ", ".join(below))
         print("  target: package fixes < 10%% of the loop time: %s (%s)" % (
             verdict, ", ".join("%s %.1f%%" % kv for kv in estimates.items())))
+
+
+def main(outdir: str) -> int:
+    runs, failed = read_runs(outdir)
+    order = [v for v in ["package"] + STOCK + ["null"] if v in runs] + \
+            sorted(v for v in runs if v not in LABELS)
+    if not order:
+        print("no timed runs in", outdir)
+        return 1
+    print_header(outdir, runs, order, failed)
+    print_timings(runs, order)
+    ratios = print_ratios(runs)
+    print_fix_shares(outdir, runs, ratios)
     return 0
 
 

@@ -3,6 +3,8 @@
 round, and per variant the mean kinetic energy and base power over the timed
 run with standard errors from 10 blocks (the first round; the runs of one
 variant are identical trajectories on the same number of ranks)."""
+from __future__ import annotations
+
 import glob
 import math
 import os
@@ -11,7 +13,7 @@ import statistics
 import sys
 
 
-def read_log(path):
+def read_log(path: str) -> tuple[float | None, list[list[float]]]:
     loop, rows, in_thermo = None, [], False
     with open(path) as f:
         for line in f:
@@ -29,7 +31,7 @@ def read_log(path):
     return loop, rows
 
 
-def blocks(rows, nblocks=10):
+def blocks(rows: list[list[float]], nblocks: int = 10) -> tuple[list[float], list[float]]:
     """Mean KE and base power per block of the thermo rows."""
     n = (len(rows) - 1) // nblocks
     ke, power = [], []
@@ -40,11 +42,11 @@ def blocks(rows, nblocks=10):
     return ke, power
 
 
-def mean_err(values):
+def mean_err(values: list[float]) -> tuple[float, float]:
     return statistics.fmean(values), statistics.stdev(values) / math.sqrt(len(values))
 
 
-def main():
+def main() -> None:
     out = sys.argv[1]
     runs = {}
     for path in sorted(glob.glob(os.path.join(out, "timed-np*-*-*.log"))):

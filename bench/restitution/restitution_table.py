@@ -13,6 +13,8 @@ one step of travel, at steps per contact that are not whole numbers.
 
     bench/restitution/restitution_table.py [build-dir]
 """
+from __future__ import annotations
+
 import os
 import subprocess
 import sys
@@ -33,7 +35,7 @@ SURFACES = {
 }
 
 
-def measure(lmp, surface, law, e, divisions, offset):
+def measure(lmp: str, surface: str, law: str, e: float, divisions: float, offset: int) -> float:
     t_c = contact_time(law, e)
     dt = t_c / divisions
     gap = 0.1 * RADIUS + offset * SPEED * dt / OFFSETS
@@ -71,7 +73,7 @@ print "REBOUND ${{rebound}}"
     return rebound / e - 1.0
 
 
-def main():
+def main() -> None:
     here = os.path.dirname(os.path.abspath(__file__))
     build = sys.argv[1] if len(sys.argv) > 1 else os.environ.get(
         "ANNULUS_BUILD_DIR", os.path.join(here, "..", "..", "build"))

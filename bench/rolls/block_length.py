@@ -10,6 +10,8 @@ table per file.
 
     bench/rolls/block_length.py FILE.rolls ...
 """
+from __future__ import annotations
+
 import math
 import sys
 
@@ -17,7 +19,7 @@ SERIES = ("psi_positive", "psi_negative", "inner_flux", "outer_flux")
 MERGES = (1, 2, 5, 10, 25, 50, 100)
 
 
-def read_series(path):
+def read_series(path: str) -> dict[str, list[float]]:
     columns, rows = None, []
     with open(path) as f:
         for line in f:
@@ -30,11 +32,11 @@ def read_series(path):
     return {name: [r[i] for r in rows] for i, name in enumerate(columns)}
 
 
-def mean(x):
+def mean(x: list[float]) -> float:
     return sum(x) / len(x)
 
 
-def error_of_mean(x, m):
+def error_of_mean(x: list[float], m: int) -> tuple[float, int]:
     """Standard error of the mean from blocks of m consecutive values."""
     n = len(x) // m
     blocks = [mean(x[k * m:(k + 1) * m]) for k in range(n)]
@@ -42,13 +44,13 @@ def error_of_mean(x, m):
     return math.sqrt(sum((b - mu) ** 2 for b in blocks) / (n - 1) / n), n
 
 
-def autocorrelation(x, lag):
+def autocorrelation(x: list[float], lag: int) -> float:
     mu = mean(x)
     c0 = sum((v - mu) ** 2 for v in x)
     return sum((x[i] - mu) * (x[i + lag] - mu) for i in range(len(x) - lag)) / c0
 
 
-def integrated_time(x):
+def integrated_time(x: list[float]) -> float:
     tau, lag = 1.0, 1
     while lag < 5 * tau and lag < len(x) // 4:
         tau += 2.0 * autocorrelation(x, lag)
@@ -56,7 +58,7 @@ def integrated_time(x):
     return tau
 
 
-def main(argv):
+def main(argv: list[str]) -> int:
     if not argv:
         print(__doc__.strip(), file=sys.stderr)
         return 2

@@ -8,10 +8,13 @@ no simulation.
 
     bench/rolls/sensitivity.py PATH... > table.md
 """
+from __future__ import annotations
+
 import json
 import os
 import subprocess
 import sys
+from typing import Any
 
 # Each parameter with the values tried (the default first).
 VARIATIONS = (
@@ -24,13 +27,13 @@ VARIATIONS = (
 SHORT = {"clockwise": "cw", "counterclockwise": "ccw", "double": "double", "unclear": "unclear"}
 
 
-def rolls(binary, paths, options):
+def rolls(binary: str, paths: list[str], options: list[str]) -> dict[str, dict[str, Any]]:
     out = subprocess.run([binary, "--json", "--defaults", *options, *paths], check=True,
                          capture_output=True, text=True).stdout
     return {r["path"]: r for r in json.loads(out)}
 
 
-def label(path):
+def label(path: str) -> str:
     """A short name: the example and its case, or the sweep and its point
     (the path without examples/, results/, points/, run/, soft/ and the
     file name)."""
@@ -39,12 +42,12 @@ def label(path):
     return "/".join(parts)
 
 
-def walls(result):
+def walls(result: dict[str, Any]) -> str:
     return ", ".join(f"{w} {result[w]['verdict']} {result[w]['down']}/{result[w]['rows']}"
                      for w in ("inner", "outer"))
 
 
-def main(argv):
+def main(argv: list[str]) -> int:
     if not argv:
         print(__doc__.strip(), file=sys.stderr)
         return 2

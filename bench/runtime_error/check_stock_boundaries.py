@@ -3,13 +3,15 @@
 of in.stock_boundaries against the package's fixes: single grains, without
 gravity, hit by the rising base (sawtooth) and hitting the inner and the
 outer wall, at several start offsets spread over one step of travel; prints
-the base's position and speed against PHYSICS.md section 3 (z_b a triangle
+the base's position and speed against docs/physics.rst section 3 (z_b a triangle
 wave, |v_b| = 4 A f) and the measured restitutions (base: v'/V - 1 for a
 grain at rest struck at speed V; walls: rebound / impact speed).
 
     bench/runtime_error/check_stock_boundaries.py [--contact-time 1e-4]
         [--steps 10,20] [--restitution 0.91,0.2,0.6]
 """
+from __future__ import annotations
+
 import argparse
 import math
 import os
@@ -26,11 +28,12 @@ OFFSETS = 4        # start offsets per surface, spread over one step of travel
 WALL_SPEED = 0.3   # m/s, radial impact speed at the walls
 
 
-def model(k, e):
+def model(k: float, e: float) -> str:
     return f"hooke {k!r} {e!r} damping coeff_restitution tangential linear_nohistory 0 0"
 
 
-def lammps_input(variant, k, dt, e_base, e_inner, e_outer, steps):
+def lammps_input(variant: str, k: float, dt: float, e_base: float, e_inner: float, e_outer: float,
+                 steps: int) -> str:
     v_base = 4 * A * FREQ
     lines = ["units si", "atom_style sphere", "atom_modify map array", "boundary f f f",
              "comm_modify vel yes",
@@ -82,7 +85,7 @@ def lammps_input(variant, k, dt, e_base, e_inner, e_outer, steps):
     return "\n".join(lines) + "\n"
 
 
-def run(lmp, text, work):
+def run(lmp: str, text: str, work: str) -> tuple[dict[int, tuple[float, ...]], list[list[float]]]:
     path = os.path.join(work, "in.check")
     with open(path, "w") as f:
         f.write(text)
@@ -106,7 +109,7 @@ def run(lmp, text, work):
     return grains, base_z
 
 
-def main():
+def main() -> int:
     p = argparse.ArgumentParser()
     p.add_argument("--contact-time", type=float, default=1e-4)
     p.add_argument("--steps", default="10,20")

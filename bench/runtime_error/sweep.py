@@ -5,8 +5,9 @@ For one scene, runs one long hard-sphere reference with the reference engine
 annulus-edmd, then sweeps the grain-grain contact time t_c of the soft
 spheres (LAMMPS with the plugin, Hooke contacts) and the timestep (t_c / S),
 each soft run starting from the reference's equilibrated state, and compares
-each with the reference with the machinery of tools/annulus-crosscheck: the
-relative L2 differences of eta(z) and of T_z(z) (rows weighted by the
+each with the reference with the machinery of annulus-crosscheck (module
+annulus.crosscheck of tools/annulus, docs/python.rst): the relative L2
+differences of eta(z) and of T_z(z) (rows weighted by the
 reference's eta(z); also unweighted), their noise level (combined standard
 errors) and the reference's own, the z-score of the base work, and the CPU
 time (user + sys of the process) per simulated second. With --stock, the
@@ -27,6 +28,8 @@ docs/benchmarks.rst has the results and the commands.
         [--hard-floor N] [--reference-set KEY=VALUE] [--collision-rate NU]
         [--rescore] [--replot]
 """
+from __future__ import annotations
+
 import argparse
 import json
 import math
@@ -36,28 +39,22 @@ import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
-from importlib.machinery import SourceFileLoader
-from importlib.util import module_from_spec, spec_from_loader
+from types import ModuleType
+from typing import Any
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 STOCK_TEMPLATE = os.path.join(HERE, "in.stock_boundaries")
-
-
-def load_crosscheck():
-    """tools/annulus-crosscheck as a module: its comparisons and budgets."""
-    path = os.path.join(REPO, "tools", "annulus-crosscheck")
-    loader = SourceFileLoader("annulus_crosscheck", path)
-    module = module_from_spec(spec_from_loader("annulus_crosscheck", loader))
-    loader.exec_module(module)
-    return module
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import annulus  # noqa: E402  (docs/python.rst)
+from annulus import crosscheck as xc  # noqa: E402  (its comparisons and budgets)
 
 
 class SweepError(Exception):
     pass
 
 
-def timed_run(command, cwd, log_path):
+def timed_run(command: list[str], cwd: str, log_path: str) -> tuple[float, float]:
     """Runs a command with its output to log_path; returns (CPU s, wall s) of
     the process and its waited-for children."""
     start = time.perf_counter()
@@ -78,7 +75,7 @@ def timed_run(command, cwd, log_path):
 # The stock-LAMMPS emulation of the generated input
 # --------------------------------------------------------------------------
 
-def stock_input(text, template):
+def stock_input(text: str, template: str) -> str:
     """The generated soft-sphere input with fix annulus/base and fix
     annulus/wall replaced by the stock boundaries of the template (their
     numbers taken from the two fix lines, so the scene cannot drift)."""
@@ -129,7 +126,8 @@ def stock_input(text, template):
 
 # --------------------------------------------------------------------------
 
-def weighted_temperature(soft, hard, np):
+def weighted_temperature(soft: annulus.DataSet, hard: annulus.DataSet,
+                         np: ModuleType) -> tuple[float, float, float]:
     """T_z(z) of the two runs compared row by row with the rows weighted by
     the reference's packing fraction eta(z): the relative L2 difference, the
     same for the combined standard errors, and for the reference's alone.
@@ -148,7 +146,7 @@ def weighted_temperature(soft, hard, np):
             math.sqrt(np.sum(w * eb ** 2)) / scale)
 
 
-def reference_noise(soft, hard, np):
+def reference_noise(soft: annulus.DataSet, hard: annulus.DataSet, np: ModuleType) -> float:
     """Relative L2 standard error of the reference's eta(z) alone, over the
     rows compared."""
     a = np.asarray(soft.z_profile.data["eta"], float)
@@ -158,7 +156,7 @@ def reference_noise(soft, hard, np):
     return float(np.sqrt(np.mean(eb[ok] ** 2)) / np.sqrt(np.mean(b[ok] ** 2)))
 
 
-def collision_rate(log_path, t_from, xc):
+def collision_rate(log_path: str, t_from: float) -> float:
     """Collisions per grain per second (grain, base and walls) over the
     averaging window of the engine's log."""
     rows = [r for r in xc.table_rows(log_path, "time[s]") if r["time[s]"] >= t_from - 1e-9]
@@ -166,7 +164,7 @@ def collision_rate(log_path, t_from, xc):
             / (rows[-1]["time[s]"] - rows[0]["time[s]"]))
 
 
-def main():
+def parse_arguments() -> argparse.Namespace:
     p = argparse.ArgumentParser()
     p.add_argument("scene")
     p.add_argument("out")
@@ -194,125 +192,153 @@ def main():
                         "against the reference, without running them")
     p.add_argument("--replot", action="store_true",
                    help="redraw the table and the plot from DIR/points.json without running")
-    args = p.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    out = os.path.abspath(args.out)
-    points = os.path.join(out, "points.json")
-    if args.replot:
-        with open(points) as f:
-            saved = json.load(f)
-        write_table(args, saved)
-        plot(args, saved)
-        return 0
-    try:
-        import numpy as np
-    except ImportError:
-        print("sweep.py: error: needs python3-numpy", file=sys.stderr)
-        return 1
-    xc = load_crosscheck()
-    plot_module = xc.load_plot_module()
-    build = os.environ.get("ANNULUS_BUILD_DIR", os.path.join(REPO, "build"))
-    edmd, lmp = os.path.join(build, "annulus-edmd"), os.path.join(build, "lmp-annulus")
-    for exe in (edmd, lmp):
-        if not os.access(exe, os.X_OK):
-            print(f"sweep.py: error: no {exe} (build the project: tools/setup.sh)",
-                  file=sys.stderr)
-            return 1
-    scene = os.path.abspath(args.scene)
-    ref_dir = os.path.join(out, "reference")
-    os.makedirs(ref_dir, exist_ok=True)
-    common = [scene, "-o", ref_dir, "--set", "output.equilibrated_data_file=equilibrated.data",
-              "--set", "output.fields=fields.txt", "--set", "output.log=log.edmd",
-              "--set", f"run.equilibration={args.equilibration}",
-              "--set", f"run.averaging={args.averaging}", "--set", f"binning.block={args.block}",
-              "--set", "binning.dr=1", "--set", "binning.dz=1",
-              "--set", "output.log_interval={periods: 2.5}"]
+    return p.parse_args()
 
-    # 1. the reference: one long hard-sphere run, the start of every soft run;
-    #    kept (DIR/reference/reference.json) and reused by later runs of the
-    #    sweep with the same settings, whose points are merged into points.json
-    settings = {"scene": scene, "averaging": args.averaging, "reference": args.reference,
-                "equilibration": args.equilibration, "block": args.block,
-                "reference_set": args.reference_set}
-    hard_only = [w for kv in args.reference_set for w in ("--set", kv)]
-    hard_fields = os.path.join(ref_dir, "fields.txt")
-    ref_json = os.path.join(ref_dir, "reference.json")
-    reference = None
-    if os.path.isfile(ref_json) and os.path.isfile(hard_fields):
-        with open(ref_json) as f:
-            kept = json.load(f)
-        if all(kept.get("settings", {}).get(k) == v for k, v in settings.items()
-               if k != "averaging"):    # the soft runs' length does not change it
-            reference = kept["reference_engine"]
-            print(f"reference: reusing {ref_dir}", flush=True)
-    if reference is None:
-        print(f"reference (annulus-edmd) in {ref_dir}", flush=True)
-        ref_cpu, _ = timed_run([edmd] + common + hard_only +
-                               ["--set", f"run.averaging={args.reference}", "-q"], out,
-                               os.path.join(ref_dir, "run.out"))
-    hard = plot_module.DataSet(hard_fields)
-    t_eq = xc.equilibration_end(ref_dir)
-    hb = xc.engine_budget(os.path.join(ref_dir, "log.edmd"), t_eq)
-    if reference is None:
-        nu = collision_rate(os.path.join(ref_dir, "log.edmd"), t_eq, xc)
-        reference = {"cpu_per_simulated_s": ref_cpu / float(hard.bins.meta["time"]),
-                     "collisions_per_grain_per_s": nu, "averaging_s": hb["span"]}
-        with open(ref_json, "w") as f:
-            json.dump({"settings": settings, "reference_engine": reference}, f, indent=1)
-    print(f"reference: {reference['cpu_per_simulated_s']:.3g} CPU s per simulated s, "
-          f"{reference['collisions_per_grain_per_s']:.4g} collisions per grain per s",
-          flush=True)
 
-    # 1b. the floor: hard-sphere runs as long as the soft ones, from other seeds
-    floor = []
-    for seed in range(2, 2 + args.hard_floor):
-        seed_dir = os.path.join(out, f"hard-seed{seed}")
-        os.makedirs(seed_dir, exist_ok=True)
-        command = ([edmd] + common[:1] + common[3:] + hard_only +
-                   ["-o", seed_dir, "--seed", str(seed), "-q"])
-        cpu, _ = timed_run(command, out, os.path.join(seed_dir, "run.out"))
-        run = plot_module.DataSet(os.path.join(seed_dir, "fields.txt"))
-        fields = {c["name"]: c for c in xc.field_comparisons(run, hard, np)[0]}
-        tw, tw_noise, _ = weighted_temperature(run, hard, np)
-        floor.append({"seed": seed, "eta_z": fields["eta(z)"]["l2"],
-                      "eta_z_noise": fields["eta(z)"]["l2_error"], "T_z": tw,
-                      "T_z_noise": tw_noise})
-        print(f"hard spheres, seed {seed}, against the reference: eta(z) "
-              f"{fields['eta(z)']['l2']:.3g} (noise {fields['eta(z)']['l2_error']:.2g}), "
-              f"T_z(z) {tw:.3g} (noise {tw_noise:.2g})", flush=True)
+# The log interval of every run, in drive periods (the same blocks for the
+# energy budgets of both sides, as annulus-crosscheck).
+LOG_PERIODS = 2.5
 
-    # 2. the soft runs
-    todo = []
-    for t_c in [float(x) for x in args.contact_times.split(",")]:
-        for steps in [float(x) for x in args.steps.split(",")]:
-            if t_c / steps >= args.min_timestep * (1 - 1e-9):
-                todo.append((t_c, steps, "package"))
-    for item in filter(None, args.stock.split(",")):
-        t_c, steps = (float(x) for x in item.split(":"))
-        todo.append((t_c, steps, "stock"))
-    todo.sort(key=lambda x: x[0] / x[1])    # the costliest first
-    kept_rows = {}
-    if args.rescore:
-        with open(points) as f:
-            kept_rows = {(r["t_c"], r["steps"], r["boundaries"]): r
-                         for r in json.load(f)["points"] if "failed" not in r}
-        todo = list(kept_rows)
 
-    def one(point):
+def drive_frequency(log_path: str) -> float:
+    """The drive's frequency from the engine log's header ('# drive ... frequency F Hz')."""
+    with open(log_path) as f:
+        for line in f:
+            words = line.split()
+            if line.startswith("# drive ") and "frequency" in words:
+                return float(words[words.index("frequency") + 1])
+    raise SweepError(f"{log_path}: no '# drive ... frequency' line in its header")
+
+
+def hard_budget(run_dir: str, t_eq: float) -> xc.Budget:
+    """The engine's energy budget from the end of the equilibration to the end of its log."""
+    log = os.path.join(run_dir, "log.edmd")
+    rows = xc.engine_rows(log)
+    interval = LOG_PERIODS / drive_frequency(log)
+    return xc.engine_budget(rows, xc.window_boundaries(t_eq, rows[-1]["time[s]"], interval),
+                            interval)
+
+
+class Sweep:
+    """The settings of a sweep and its reference, shared by its steps."""
+
+    def __init__(self, args: argparse.Namespace, np: ModuleType) -> None:
+        self.args, self.np = args, np
+        self.out = os.path.abspath(args.out)
+        self.points = os.path.join(self.out, "points.json")
+        build = os.environ.get("ANNULUS_BUILD_DIR", os.path.join(REPO, "build"))
+        self.edmd = os.path.join(build, "annulus-edmd")
+        self.lmp = os.path.join(build, "lmp-annulus")
+        self.ref_dir = os.path.join(self.out, "reference")
+        self.common = [os.path.abspath(args.scene), "-o", self.ref_dir,
+                       "--set", "output.equilibrated_data_file=equilibrated.data",
+                       "--set", "output.fields=fields.txt", "--set", "output.log=log.edmd",
+                       "--set", f"run.equilibration={args.equilibration}",
+                       "--set", f"run.averaging={args.averaging}",
+                       "--set", f"binning.block={args.block}",
+                       "--set", "binning.dr=1", "--set", "binning.dz=1",
+                       "--set", f"output.log_interval={{periods: {LOG_PERIODS}}}"]
+        self.settings = {"scene": os.path.abspath(args.scene), "averaging": args.averaging,
+                         "reference": args.reference, "equilibration": args.equilibration,
+                         "block": args.block, "reference_set": args.reference_set}
+        self.hard_only = [w for kv in args.reference_set for w in ("--set", kv)]
+        self.hard: annulus.DataSet
+        self.hb: xc.Budget = {}
+        self.reference: dict[str, Any] = {}
+        self.kept_rows: dict[tuple[float, float, str], dict[str, Any]] = {}
+
+    def run_reference(self) -> None:
+        """1. the reference: one long hard-sphere run, the start of every soft
+        run; kept (DIR/reference/reference.json) and reused by later runs of
+        the sweep with the same settings, whose points are merged into
+        points.json."""
+        os.makedirs(self.ref_dir, exist_ok=True)
+        hard_fields = os.path.join(self.ref_dir, "fields.txt")
+        ref_json = os.path.join(self.ref_dir, "reference.json")
+        reference = None
+        if os.path.isfile(ref_json) and os.path.isfile(hard_fields):
+            with open(ref_json) as f:
+                kept = json.load(f)
+            if all(kept.get("settings", {}).get(k) == v for k, v in self.settings.items()
+                   if k != "averaging"):    # the soft runs' length does not change it
+                reference = kept["reference_engine"]
+                print(f"reference: reusing {self.ref_dir}", flush=True)
+        if reference is None:
+            print(f"reference (annulus-edmd) in {self.ref_dir}", flush=True)
+            ref_cpu, _ = timed_run([self.edmd] + self.common + self.hard_only +
+                                   ["--set", f"run.averaging={self.args.reference}", "-q"],
+                                   self.out, os.path.join(self.ref_dir, "run.out"))
+        self.hard = annulus.read_fields(hard_fields)
+        t_eq = xc.equilibration_end(self.ref_dir)
+        self.hb = hard_budget(self.ref_dir, t_eq)
+        if reference is None:
+            nu = collision_rate(os.path.join(self.ref_dir, "log.edmd"), t_eq)
+            reference = {"cpu_per_simulated_s": ref_cpu / float(self.hard.bins.meta["time"]),
+                         "collisions_per_grain_per_s": nu, "averaging_s": self.hb["span"]}
+            with open(ref_json, "w") as f:
+                json.dump({"settings": self.settings, "reference_engine": reference}, f,
+                          indent=1)
+        self.reference = reference
+        print(f"reference: {reference['cpu_per_simulated_s']:.3g} CPU s per simulated s, "
+              f"{reference['collisions_per_grain_per_s']:.4g} collisions per grain per s",
+              flush=True)
+
+    def run_floor(self) -> list[dict[str, Any]]:
+        """1b. the floor: hard-sphere runs as long as the soft ones, from other seeds."""
+        floor = []
+        for seed in range(2, 2 + self.args.hard_floor):
+            seed_dir = os.path.join(self.out, f"hard-seed{seed}")
+            os.makedirs(seed_dir, exist_ok=True)
+            command = ([self.edmd] + self.common[:1] + self.common[3:] + self.hard_only +
+                       ["-o", seed_dir, "--seed", str(seed), "-q"])
+            timed_run(command, self.out, os.path.join(seed_dir, "run.out"))
+            run = annulus.read_fields(os.path.join(seed_dir, "fields.txt"))
+            fields = {c["name"]: c for c in xc.field_comparisons(run, self.hard, self.np)[0]}
+            tw, tw_noise, _ = weighted_temperature(run, self.hard, self.np)
+            floor.append({"seed": seed, "eta_z": fields["eta(z)"]["l2"],
+                          "eta_z_noise": fields["eta(z)"]["l2_error"], "T_z": tw,
+                          "T_z_noise": tw_noise})
+            print(f"hard spheres, seed {seed}, against the reference: eta(z) "
+                  f"{fields['eta(z)']['l2']:.3g} (noise {fields['eta(z)']['l2_error']:.2g}), "
+                  f"T_z(z) {tw:.3g} (noise {tw_noise:.2g})", flush=True)
+        return floor
+
+    def soft_points(self) -> list[tuple[float, float, str]]:
+        """2. the soft runs to do: (t_c, steps per contact, boundaries), the
+        costliest first; with --rescore those of points.json."""
+        args = self.args
+        todo = []
+        for t_c in [float(x) for x in args.contact_times.split(",")]:
+            for steps in [float(x) for x in args.steps.split(",")]:
+                if t_c / steps >= args.min_timestep * (1 - 1e-9):
+                    todo.append((t_c, steps, "package"))
+        for item in filter(None, args.stock.split(",")):
+            t_c, steps = (float(x) for x in item.split(":"))
+            todo.append((t_c, steps, "stock"))
+        todo.sort(key=lambda x: x[0] / x[1])    # the costliest first
+        if args.rescore:
+            with open(self.points) as f:
+                self.kept_rows = {(r["t_c"], r["steps"], r["boundaries"]): r
+                                  for r in json.load(f)["points"] if "failed" not in r}
+            todo = list(self.kept_rows)
+        return todo
+
+    def run_point(self, point: tuple[float, float, str]) -> dict[str, Any]:
+        """One soft run (or, with --rescore, its comparison redone): its row."""
         t_c, steps, boundaries = point
         name = f"{'stock-' if boundaries == 'stock' else ''}tc{t_c:g}-s{steps:g}"
-        point_dir = os.path.join(out, name)
+        point_dir = os.path.join(self.out, name)
         os.makedirs(point_dir, exist_ok=True)
-        row = {"t_c": t_c, "steps": steps, "boundaries": boundaries}
+        row: dict[str, Any] = {"t_c": t_c, "steps": steps, "boundaries": boundaries}
         try:
-            if args.rescore:
-                row = dict(kept_rows[point])
-                row.update(measure(point_dir, boundaries))
+            if self.args.rescore:
+                row = dict(self.kept_rows[point])
+                row.update(self.measure(point_dir, boundaries))
                 return row
             soft_input = os.path.join(point_dir, "in.soft")
-            timed_run([edmd] + common + ["--lammps-input", soft_input, "--law", "hooke",
-                                         "--contact-time", repr(t_c),
-                                         "--steps-per-contact", repr(steps)],
+            timed_run([self.edmd] + self.common + ["--lammps-input", soft_input, "--law",
+                                                   "hooke", "--contact-time", repr(t_c),
+                                                   "--steps-per-contact", repr(steps)],
                       point_dir, os.path.join(point_dir, "generate.log"))
             if boundaries == "stock":
                 with open(soft_input) as f:
@@ -320,32 +346,36 @@ def main():
                 soft_input = os.path.join(point_dir, "in.stock")
                 with open(soft_input, "w") as f:
                     f.write(text)
-            cpu, wall = timed_run([lmp, "-in", soft_input, "-log", "log.lammps", "-screen",
+            cpu, wall = timed_run([self.lmp, "-in", soft_input, "-log", "log.lammps", "-screen",
                                    "none"], point_dir, os.path.join(point_dir, "run.out"))
-            row.update(measure(point_dir, boundaries))
+            row.update(self.measure(point_dir, boundaries))
             row.update({"cpu_per_simulated_s": cpu / row["span"],
                         "wall_per_simulated_s": wall / row["span"]})
             print(f"{name}: eta(z) {row['eta_z']:.3g} (noise {row['eta_z_noise']:.2g}), "
                   f"T_z(z) {row['T_z']:.3g} (noise {row['T_z_noise']:.2g}; unweighted "
                   f"{row['T_z_unweighted']:.3g}, noise {row['T_z_unweighted_noise']:.2g}), "
                   f"{row['cpu_per_simulated_s']:.3g} CPU s per simulated s", flush=True)
-        except (SweepError, xc.CrossCheckError, plot_module.InputError, OSError, KeyError) as e:
+        except (SweepError, xc.CrossCheckError, annulus.InputError, OSError, KeyError) as e:
             row["failed"] = str(e).strip()[-300:]
             print(f"{name}: failed: {row['failed']}", flush=True)
         return row
 
-    def measure(point_dir, boundaries):
+    def measure(self, point_dir: str, boundaries: str) -> dict[str, Any]:
         """The comparison of one soft run (its files in point_dir) with the reference."""
+        np, hard, hb = self.np, self.hard, self.hb
         row = {}
-        soft = plot_module.DataSet(os.path.join(point_dir, "fields.txt"))
-        fields, _, _ = xc.field_comparisons(soft, hard, np)
-        fields = {c["name"]: c for c in fields}
+        soft = annulus.read_fields(os.path.join(point_dir, "fields.txt"))
+        fields = {c["name"]: c for c in xc.field_comparisons(soft, hard, np)[0]}
         log = os.path.join(point_dir, "log.lammps")
         if boundaries == "package":
-            sb = xc.lammps_budget(log)
+            t_eq, _, interval = xc.soft_input_times(os.path.join(point_dir, "in.soft"))
+            rows = xc.lammps_rows(log)
+            sb = xc.lammps_budget(rows, t_eq, xc.window_boundaries(
+                t_eq, t_eq + rows[-1]["Time"], interval), interval)
             span = sb["span"]
             (a, ea), (b, eb) = sb["work"], hb["work"]
-            row["work_z"] = (a - b) / math.hypot(ea, eb)
+            row["work_z"] = (math.nan if None in (a, ea, b, eb) else
+                             (a - b) / math.hypot(ea, eb))
         else:
             rows = xc.table_rows(log, "Step")
             span = rows[-1]["Time"] - rows[0]["Time"]
@@ -360,39 +390,71 @@ def main():
                     "span": span})
         return row
 
+    def save(self, rows: list[dict[str, Any]], floor: list[dict[str, Any]]) -> dict[str, Any]:
+        """points.json with the points of earlier runs of the same settings
+        merged in; returns what it holds."""
+        if os.path.isfile(self.points):    # merge with the points of earlier runs
+            with open(self.points) as f:
+                earlier = json.load(f)
+            if isinstance(earlier, dict) and all(earlier.get(k) == v
+                                                 for k, v in self.settings.items()):
+                key = lambda r: (r["t_c"], r["steps"], r["boundaries"])
+                new_keys = {key(r) for r in rows}
+                rows += [r for r in earlier["points"] if key(r) not in new_keys]
+        rows.sort(key=lambda r: (r["boundaries"] != "package", -r["t_c"], r["steps"]))
+        if not floor and os.path.isfile(self.points):
+            with open(self.points) as f:
+                floor = json.load(f).get("hard_floor", [])
+        reference = self.reference
+        if self.args.collision_rate:
+            reference = dict(reference, collision_rate_used=self.args.collision_rate)
+        saved = dict(self.settings, reference_engine=reference, points=rows, hard_floor=floor,
+                     date=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()))
+        with open(self.points, "w") as f:
+            json.dump(saved, f, indent=1)
+        return saved
+
+
+def main() -> int:
+    args = parse_arguments()
+    os.makedirs(args.out, exist_ok=True)
+    if args.replot:
+        with open(os.path.join(os.path.abspath(args.out), "points.json")) as f:
+            saved = json.load(f)
+        write_table(args, saved)
+        plot(args, saved)
+        return 0
+    try:
+        import numpy as np
+    except ImportError:
+        print("sweep.py: error: needs python3-numpy", file=sys.stderr)
+        return 1
+    sweep = Sweep(args, np)
+    for exe in (sweep.edmd, sweep.lmp):
+        if not os.access(exe, os.X_OK):
+            print(f"sweep.py: error: no {exe} (build the project: tools/setup.sh)",
+                  file=sys.stderr)
+            return 1
+    sweep.run_reference()
+    floor = sweep.run_floor()
+    todo = sweep.soft_points()
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        rows = list(pool.map(one, todo))
-    if os.path.isfile(points):    # merge with the points of earlier runs
-        with open(points) as f:
-            earlier = json.load(f)
-        if isinstance(earlier, dict) and all(earlier.get(k) == v for k, v in settings.items()):
-            key = lambda r: (r["t_c"], r["steps"], r["boundaries"])
-            new_keys = {key(r) for r in rows}
-            rows += [r for r in earlier["points"] if key(r) not in new_keys]
-    rows.sort(key=lambda r: (r["boundaries"] != "package", -r["t_c"], r["steps"]))
-    if not floor and os.path.isfile(points):
-        with open(points) as f:
-            floor = json.load(f).get("hard_floor", [])
-    if args.collision_rate:
-        reference = dict(reference, collision_rate_used=args.collision_rate)
-    saved = dict(settings, reference_engine=reference, points=rows, hard_floor=floor,
-                 date=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()))
-    with open(points, "w") as f:
-        json.dump(saved, f, indent=1)
+        rows = list(pool.map(sweep.run_point, todo))
+    saved = sweep.save(rows, floor)
     write_table(args, saved)
     plot(args, saved)
     return 0
 
 
-def error_of(r):
+def error_of(r: dict[str, Any]) -> float:
     return max(r["eta_z"], r["T_z"])
 
 
-def noise_of(r):
+def noise_of(r: dict[str, Any]) -> float:
     return max(r["eta_z_noise"], r["T_z_noise"])
 
 
-def reference_noise_of(saved):
+def reference_noise_of(saved: dict[str, Any]) -> float:
     """The reference's own noise level (median over the points): where the
     engine's point sits on the plot."""
     good = [max(r["eta_z_ref_noise"], r["T_z_ref_noise"]) for r in saved["points"]
@@ -400,14 +462,14 @@ def reference_noise_of(saved):
     return sorted(good)[len(good) // 2] if good else math.nan
 
 
-def floor_of(saved):
+def floor_of(saved: dict[str, Any]) -> float | None:
     """The error of hard-sphere runs as long as the soft ones (the mean over
     the seeds of --hard-floor), or None."""
     runs = saved.get("hard_floor", [])
     return sum(error_of(r) for r in runs) / len(runs) if runs else None
 
 
-def excess_of(r, floor=None):
+def excess_of(r: dict[str, Any], floor: float | None = None) -> float:
     """The part of the error beyond what the run length alone gives:
     sqrt(error^2 - floor^2) with the hard-sphere floor when measured, else
     sqrt(L2^2 - noise^2) of the worse profile with the error bars' noise (0
@@ -417,7 +479,7 @@ def excess_of(r, floor=None):
     return max(math.sqrt(max(r[k] ** 2 - r[k + "_noise"] ** 2, 0.0)) for k in ("eta_z", "T_z"))
 
 
-def write_table(args, saved):
+def write_table(args: argparse.Namespace, saved: dict[str, Any]) -> None:
     ref = saved["reference_engine"]
     floor = floor_of(saved)
     excess = lambda r: excess_of(r, floor)
@@ -502,7 +564,7 @@ def write_table(args, saved):
     print(text)
 
 
-def plot(args, saved):
+def plot(args: argparse.Namespace, saved: dict[str, Any]) -> None:
     try:
         import matplotlib
         matplotlib.use("Agg")

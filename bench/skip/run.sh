@@ -19,7 +19,7 @@ build="${ANNULUS_BUILD_DIR:-$repo/build}"
 repeats="${BENCH_REPEATS:-3}"
 out="${BENCH_OUT:-$(mktemp -d "${TMPDIR:-/tmp}/annulus-skip.XXXXXX")}"
 mkdir -p "$out"
-"$build/annulus-edmd" "$repo/tests/edmd/scenes/monolayer.yaml" -o "$out/settle" -q \
+"$build/annulus-edmd" "$repo/examples/scenes/monolayer.yaml" -o "$out/settle" -q \
   --set 'run.averaging={periods: 1}' --set output.fields=none \
   --set output.equilibrated_data_file=settled.data
 declare -A tangential=([history]="linear_history 28600 0 0" [nohistory]="linear_nohistory 0 0"

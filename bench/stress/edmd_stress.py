@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark (not a test): stress runs of the reference engine annulus-edmd.
 
-Each case is the four-layer scene (tests/edmd/scenes/phase_map_four_layers.yaml:
+Each case is the four-layer scene (examples/scenes/phase_map_four_layers.yaml:
 2644 grains, sawtooth A = 0.302 sigma at 50 Hz, e = e_b = 0.91, walls 0.6)
 with --set overrides: inelastic collapse with the TC model off and on,
 restitutions of 0.1 and above 1 at the walls and the base, deep and
@@ -15,14 +15,18 @@ time reached, the relative energy-balance residual and the largest overlap
 
 --quick shortens the long run (13 s, 1e7 events) to 1 s of simulated time.
 """
+from __future__ import annotations
+
 import os
 import resource
 import subprocess
 import sys
 import tempfile
+from collections.abc import Callable
+from typing import Any
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCENE = os.path.join(REPO, "tests", "edmd", "scenes", "phase_map_four_layers.yaml")
+SCENE = os.path.join(REPO, "examples", "scenes", "phase_map_four_layers.yaml")
 SIGMA = 0.005
 
 # Every case: no field files, log rows every 0.1 s (seconds also work on a
@@ -31,7 +35,7 @@ COMMON = ["run.averaging=0", "output.fields=none", "output.log_interval=0.1"]
 STATIC = ["drive.amplitude=0"]
 
 
-def cases(quick):
+def cases(quick: bool) -> list[tuple[str, list[str], Callable[[str], list[str]] | None]]:
     """(name, overrides, preparation) triples; a preparation makes the data
     file a case starts from (and returns the extra overrides)."""
     out = []
@@ -66,7 +70,7 @@ def cases(quick):
     return out
 
 
-def run(program, overrides, directory):
+def run(program: str, overrides: list[str], directory: str) -> tuple[int, str, float]:
     """Runs the program; returns (status, stderr, CPU seconds)."""
     args = [program, SCENE, "-q", "-o", directory]
     for o in COMMON + overrides:
@@ -80,7 +84,7 @@ def run(program, overrides, directory):
 
 # ------------------------------------------------------------ data files --
 
-def settled_bed(program, directory):
+def settled_bed(program: str, directory: str) -> str:
     """The four layers settled on a static base for 0.5 s (TC on): the data
     file written at the end."""
     path = os.path.join(directory, "settled.data")
@@ -92,7 +96,7 @@ def settled_bed(program, directory):
     return path
 
 
-def read_atoms(path):
+def read_atoms(path: str) -> tuple[list[str], list[int]]:
     """Lines of the data file and the indices of its Atoms lines."""
     with open(path) as f:
         lines = f.read().split("\n")
@@ -103,7 +107,7 @@ def read_atoms(path):
     return lines, list(range(start, end))
 
 
-def lid_above_bed(directory, clearance):
+def lid_above_bed(directory: str, clearance: float) -> list[str]:
     """A settled bed under a lid `clearance` sigma above its highest grain's
     top; the rising base (stroke 0.6 sigma) then presses the bed against it
     when the clearance is below the stroke."""
@@ -120,7 +124,7 @@ def lid_above_bed(directory, clearance):
     return [f"initial={{data_file: {path}}}", f"domain.lid={lid!r}"]
 
 
-def edited_bed(directory, what):
+def edited_bed(directory: str, what: str) -> list[str]:
     """The settled bed with atom 2 moved half a diameter from atom 1
     ("overlap") or atom 3 put 0.2 sigma into the base ("below")."""
     lines, atoms = read_atoms(settled_bed(PROGRAM, directory))
@@ -139,7 +143,7 @@ def edited_bed(directory, what):
 
 # ------------------------------------------------------------------ logs --
 
-def read_log(path):
+def read_log(path: str) -> dict[str, Any]:
     """(time, events) of the last row, the end line's overlap and residual,
     the stop note (or None)."""
     result = {"time": None, "events": None, "overlap": None, "residual": None, "stopped": None}
@@ -159,7 +163,7 @@ def read_log(path):
     return result
 
 
-def short(message):
+def short(message: str) -> str:
     """The message's first clause, for the table."""
     for key in ("the clock has stalled", "faster than the speed limit", "rejects the initial state",
                 "overlap", "not finite", "energy balance"):
@@ -175,7 +179,7 @@ def short(message):
     return message[:30]
 
 
-def main():
+def main() -> None:
     global PROGRAM
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     quick = "--quick" in sys.argv

@@ -12,11 +12,14 @@ surface, a non-finite velocity, or a grain that does not come back).
 
     bench/stress/stability_limits.py [build-dir]
 """
+from __future__ import annotations
+
 import math
 import os
 import subprocess
 import sys
 import tempfile
+from typing import Any
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from one_contact import HERTZ_K, HOOKE_K, MASS, RADIUS, SPEED, contact_time  # noqa: E402
@@ -30,7 +33,7 @@ OFFSETS = 12
 SURFACES = ("base", "inner wall", "outer wall")
 
 
-def grains(surface, dt):
+def grains(surface: str, dt: float) -> list[tuple[Any, ...]]:
     """(x, y, z, vx, vy, vz, direction) of one grain per offset; direction is
     the unit vector of the rebound, along which the speed is measured."""
     out = []
@@ -50,7 +53,8 @@ def grains(surface, dt):
     return out
 
 
-def measure(lmp, surface, law, e, divisions):
+def measure(lmp: str, surface: str, law: str, e: float,
+            divisions: float) -> tuple[float | None, str | None]:
     """Worst relative restitution error over the offsets, or the reason the
     run failed."""
     t_c = contact_time(law, e)
@@ -104,7 +108,7 @@ def measure(lmp, surface, law, e, divisions):
     return worst, None
 
 
-def main():
+def main() -> None:
     here = os.path.dirname(os.path.abspath(__file__))
     build = sys.argv[1] if len(sys.argv) > 1 else os.environ.get(
         "ANNULUS_BUILD_DIR", os.path.join(here, "..", "..", "build"))

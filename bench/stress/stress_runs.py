@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark (not a test): whole-scene stress runs of the boundary fixes.
 Each case is a vibrated annular bed (the monolayer or the four-layer scene
-of PHYSICS.md) pushed somewhere: the timestep up to and past the stability
+of docs/physics.rst) pushed somewhere: the timestep up to and past the stability
 limit, a violent drive, wall restitutions of 0.1 and 1.2, a dense nearly
 jammed bed, grains started overlapping, and one long run of the four-layer
 showcase scene. For each case it reports whether the run finished or
@@ -16,6 +16,8 @@ whether any value was NaN.
 
 --quick shortens every case tenfold (and skips the long run).
 """
+from __future__ import annotations
+
 import math
 import os
 import re
@@ -23,6 +25,7 @@ import resource
 import subprocess
 import sys
 import tempfile
+from typing import Any
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -34,14 +37,19 @@ R_INNER, R_OUTER = 0.0175, 0.0725
 E_GRAIN = 0.91
 
 
-def hooke_stiffness(t_c, e, m_eff):
+def hooke_stiffness(t_c: float, e: float, m_eff: float) -> float:
     return m_eff * (math.pi ** 2 + math.log(e) ** 2) / t_c ** 2
 
 
-def scene(grains=661, t_c=None, stiffness=1.0e5, steps_per_contact=50.0, amplitude=1.12e-3,
-          frequency=50.0, e_base=0.91, e_inner=0.79, e_outer=0.79, cloud_top=0.06,
-          overlap_free=True, lid=None, seed=20251214, duration=0.1, settle=0.0,
-          check_every=None, thermo=1000, settle_steps_per_contact=None, hcp_layers=0):
+def scene(grains: int = 661, t_c: float | None = None, stiffness: float = 1.0e5,
+          steps_per_contact: float = 50.0, amplitude: float = 1.12e-3, frequency: float = 50.0,
+          e_base: float = 0.91, e_inner: float = 0.79, e_outer: float = 0.79,
+          cloud_top: float = 0.06, overlap_free: bool = True,
+          lid: float | tuple[str, float] | None = None,
+          seed: int = 20251214, duration: float = 0.1, settle: float = 0.0,
+          check_every: int | None = None, thermo: int = 1000,
+          settle_steps_per_contact: float | None = None,
+          hcp_layers: int = 0) -> tuple[str, float, float]:
     """LAMMPS input lines of a vibrated bed; t_c is the grain-grain contact
     time (it sets the stiffness when given), the timestep t_c / steps."""
     if t_c is None:
@@ -104,7 +112,7 @@ thermo {thermo}
     return lines, dt, t_c
 
 
-def run_case(lmp, lines, nice=False):
+def run_case(lmp: str, lines: str, nice: bool = False) -> dict[str, Any]:
     with tempfile.NamedTemporaryFile("w", suffix=".in", delete=False) as f:
         f.write(lines)
         name = f.name
@@ -159,7 +167,7 @@ def run_case(lmp, lines, nice=False):
     return result
 
 
-def cases(quick):
+def cases(quick: bool) -> list[tuple[str, tuple[str, float, float]]]:
     s = 0.1 if quick else 1.0
     out = []
     # Timestep at scene scale: the monolayer settles for 0.2 s at t_c/20,
@@ -198,7 +206,7 @@ def cases(quick):
     return out
 
 
-def long_case():
+def long_case() -> tuple[str, tuple[str, float, float]]:
     # Four-layer showcase A (e_inner 0.2, e_outer 0.9), potentials/hooke_5pct:
     # t_c = 3e-4 s, dt = t_c/20; 1e7 steps = 150 s.
     lines, dt, t_c = scene(grains=2644, t_c=3e-4, steps_per_contact=20, amplitude=0.302 * DIAMETER,
@@ -207,7 +215,7 @@ def long_case():
     return "four-layer showcase A, 1e7 steps", (lines, dt, t_c)
 
 
-def report(name, r, steps_expected=None):
+def report(name: str, r: dict[str, Any], steps_expected: int | None = None) -> None:
     status = "finished" if r["finished"] else "stopped"
     rel = r["residual"] / r["run_work"] if r["run_work"] > 0 else float("nan")
     print(f"{name:<38} {status:<9} {r['steps']:>9} {r['overlap']:>8.4f} {rel:>+9.3f} "
@@ -219,7 +227,7 @@ def report(name, r, steps_expected=None):
         print(f"    {r['message'][:200]}")
 
 
-def main():
+def main() -> None:
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     quick = "--quick" in sys.argv
     build = args[0] if args else os.environ.get("ANNULUS_BUILD_DIR", os.path.join(REPO, "build"))

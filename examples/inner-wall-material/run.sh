@@ -3,7 +3,7 @@
 # walls, the experiment's tape-covered acetal (0.62) and aluminium (0.79),
 # with both models: soft spheres (LAMMPS, in.inner-wall-material, the
 # showcase scene with the walls' materials from potentials/) and hard
-# spheres (annulus-edmd, tests/edmd/scenes/phase_map_four_layers.yaml with
+# spheres (annulus-edmd, examples/scenes/phase_map_four_layers.yaml with
 # the same restitutions, 5 s and 50 s as the showcase scenes), with the
 # figures of each run, the side-by-side figures and a table of the
 # classifications.
@@ -50,7 +50,7 @@ for w in "${walls[@]}"; do
   # (the '# walls:' line of its field file).
   read -r e_iw e_ow < <(awk '/^# walls:/ {print $4, $6}' "$dir/fields.txt")
   echo "inner wall $w: hard spheres (e_iw $e_iw, e_ow $e_ow) in $dir/edmd" >&2
-  "$build/annulus-edmd" "$repo/tests/edmd/scenes/phase_map_four_layers.yaml" -q -o "$dir/edmd" \
+  "$build/annulus-edmd" "$repo/examples/scenes/phase_map_four_layers.yaml" -q -o "$dir/edmd" \
     --set restitution.inner="$e_iw" --set restitution.outer="$e_ow" \
     --set 'output.log_interval={periods: 50}' "${engine_times[@]}"
   "$repo/tools/annulus-plot" "$dir/fields.txt" --out "$dir/figures" >/dev/null

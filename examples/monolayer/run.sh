@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the monolayer example with both models: soft spheres (the project's
 # LAMMPS and plugin, in.monolayer) and hard spheres (the reference engine
-# annulus-edmd, scene tests/edmd/scenes/monolayer.yaml), each with its
+# annulus-edmd, scene examples/scenes/monolayer.yaml), each with its
 # figures and the side-by-side figures of the two (run/figures/compare-*.png);
 # the outputs go to run/ beside this script. Used by tools/run-example (which
 # builds first).
@@ -15,7 +15,7 @@ cd "$here/run"
 "$repo/tools/annulus-plot" fields.txt --out figures
 # The same beads, walls and drive with hard spheres: 2 s to settle, 30 s of
 # averaging (about 2 s of run time).
-"$build/annulus-edmd" "$repo/tests/edmd/scenes/monolayer.yaml" -o "$here/run/edmd" -q \
+"$build/annulus-edmd" "$repo/examples/scenes/monolayer.yaml" -o "$here/run/edmd" -q \
   --set binning.dr=1 --set binning.dz=1 --set binning.sectors=16 --set 'binning.z_hi={sigma: 10}'
 "$repo/tools/annulus-plot" edmd/fields.txt --out edmd/figures
 # Soft against hard spheres on one set of axes and colour scales.

@@ -19,8 +19,8 @@ repo=$(cd "$here/../.." && pwd)
 export ANNULUS_BUILD_DIR=${ANNULUS_BUILD_DIR:-$repo/build}
 jobs=${JOBS:-$(nproc)}
 map="$repo/tools/annulus-phase-map"
-one=$repo/tests/edmd/scenes/phase_map_one_layer.yaml
-four=$repo/tests/edmd/scenes/phase_map_four_layers.yaml
+one=$repo/examples/scenes/phase_map_one_layer.yaml
+four=$repo/examples/scenes/phase_map_four_layers.yaml
 cd "$here"
 
 # The two phase maps, default grid 0.2,0.4,0.6,0.8,1.0 on both axes.

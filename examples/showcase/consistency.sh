@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Is the roll class consistent in the run length? The three showcase scenes
-# with hard spheres (annulus-edmd, tests/edmd/scenes/showcase_{A,B,C}.yaml),
+# with hard spheres (annulus-edmd, examples/scenes/showcase_{A,B,C}.yaml),
 # 4T = 200 s of averaging in blocks of 1 s (T = 50 s, the scenes' own),
 # seeds 1 and 2, each classified by annulus-rolls over its first 50, 100 and
 # 200 blocks (T, 2T, 4T of averaging; rolls_table.py --blocks): runs in
@@ -26,7 +26,7 @@ for s in "${scenes[@]}"; do
     runs+=("$s seed $seed=$dir/fields.txt")
     [ -f "$dir/fields.txt" ] && continue    # done (the field file is written last)
     echo "consistency: showcase $s, seed $seed, 200 s of averaging in $dir" >&2
-    "$build/annulus-edmd" "$repo/tests/edmd/scenes/showcase_$s.yaml" -q -o "$dir" --seed "$seed" \
+    "$build/annulus-edmd" "$repo/examples/scenes/showcase_$s.yaml" -q -o "$dir" --seed "$seed" \
       --set 'run.averaging={periods: 10000}' --set output.snapshot=none \
       --set output.data_file=none &
     while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do sleep 2; done

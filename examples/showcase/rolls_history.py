@@ -15,7 +15,7 @@ import sys
 NAMES = {0: "unclear", 1: "clockwise", 2: "counterclockwise", 3: "double"}
 
 
-def plus_minus(value, error, signed=False):
+def plus_minus(value: float, error: float, signed: bool = False) -> str:
     """'0.975 ± 0.015' (signed: '+0.975 ± 0.015'); '-' without a value, the
     value alone without an error (also used by rolls_table.py)."""
     if not math.isfinite(value):
@@ -24,7 +24,7 @@ def plus_minus(value, error, signed=False):
     return text + (f" ± {error:.3f}" if math.isfinite(error) else "")
 
 
-def main(argv):
+def main(argv: list[str]) -> int:
     if len(argv) not in (1, 2):
         print(__doc__.strip(), file=sys.stderr)
         return 2

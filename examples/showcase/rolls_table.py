@@ -6,7 +6,7 @@ annulus/ave or annulus-edmd, format 2).
     rolls_table.py --blocks N1,N2,... NAME=FILE [NAME=FILE ...]
 
 Without --blocks, one row per file, from its header (read with the parser
-of tools/annulus-plot): class, strength +- error (for a double roll the
+of tools/annulus, docs/python.rst): class, strength +- error (for a double roll the
 weaker roll), the order parameter +- error (the inner wall's share of the
 walls' down-flux: 0 clockwise, 1 counterclockwise), each wall's verdict
 with its bulk rows down out of all and its bootstrap confidence, every
@@ -17,41 +17,35 @@ With --blocks, one row per file and window: the analysis redone by
 build/annulus-rolls (ANNULUS_BUILD_DIR) over the first N1, N2, ... complete
 blocks of each file (the consistency of the class in the run length).
 """
+from __future__ import annotations
+
 import json
 import os
 import subprocess
 import sys
-from importlib.machinery import SourceFileLoader
-from importlib.util import module_from_spec, spec_from_loader
+from typing import Any
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.join(HERE, "..", "..")
-sys.path.insert(0, HERE)
+sys.path[:0] = [HERE, os.path.join(REPO, "tools")]
+import annulus  # noqa: E402  (the field-file reader)
 from rolls_history import plus_minus  # noqa: E402  (the same numbers in both tables)
-TOOL = os.path.join(REPO, "tools", "annulus-plot")
 
 
-def load_plot_module():
-    loader = SourceFileLoader("annulus_plot", TOOL)
-    module = module_from_spec(spec_from_loader("annulus_plot", loader))
-    loader.exec_module(module)
-    return module
-
-
-def wall_text(wall):
+def wall_text(wall: dict[str, Any]) -> str:
     confidence = wall["confidence"]
     confidence = "?" if confidence is None or confidence != confidence else \
         f"{100.0 * confidence:.1f}%"
     return f"{wall['verdict']} ({wall['down']}/{wall['rows']} down, {confidence})"
 
 
-def cell_text(number, cell):
+def cell_text(number: int, cell: dict[str, Any]) -> str:
     return (f"{number}. {cell['sense']} {cell['kind']}: ψ "
             f"{plus_minus(cell['psi'], cell['error'], signed=True)} at r {cell['r']:g}, "
             f"z {cell['z']:g}, height share {cell['height_share']:.2f}")
 
 
-def row(name, analysis, extra):
+def row(name: str, analysis: dict[str, Any], extra: str) -> str:
     """One table row from an analysis in annulus-rolls --json's layout."""
     a = analysis
     strength = ("-" if a["code"] == 0 else
@@ -61,7 +55,7 @@ def row(name, analysis, extra):
             f"| {wall_text(a['inner'])} | {wall_text(a['outer'])} | {cells} | {extra} |")
 
 
-def from_header(meta):
+def from_header(meta: dict[str, Any]) -> dict[str, Any]:
     """A header's analysis in annulus-rolls --json's layout."""
     rolls = meta["rolls"]
     return {"class": rolls["name"], "code": rolls["code"], "strength": rolls["strength"],
@@ -70,7 +64,7 @@ def from_header(meta):
             "outer": meta["outer_wall"], "cells": meta["cells"]}
 
 
-def main(argv):
+def main(argv: list[str]) -> int:
     windows = None
     if argv[:1] == ["--blocks"]:
         if len(argv) < 2:
@@ -83,12 +77,11 @@ def main(argv):
         return 2
     runs = [item.split("=", 1) for item in argv]
     if windows is None:
-        plot = load_plot_module()
         metas = []
         for name, path in runs:
             try:
-                metas.append((name, plot.FieldFile(path, []).meta))
-            except plot.InputError as error:
+                metas.append((name, annulus.FieldFile(path, []).meta))
+            except annulus.InputError as error:
                 print(f"rolls_table.py: error: {error}", file=sys.stderr)
                 return 1
         print("| run | class | strength | order | inner wall | outer wall | cells "

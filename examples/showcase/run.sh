@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Runs the three showcase scenes of PHYSICS.md section 2 (four layers,
+# Runs the three showcase scenes of docs/physics.rst section 2 (four layers,
 # e_iw = 0.2; A: e_ow = 0.9, B: 0.2, C: 0.6) with both models: soft spheres
 # (LAMMPS and the plugin, in.showcase) and hard spheres (annulus-edmd,
-# tests/edmd/scenes/showcase_{A,B,C}.yaml), each with its figures, the
+# examples/scenes/showcase_{A,B,C}.yaml), each with its figures, the
 # side-by-side figures and a table of the classifications.
 #
 #   run.sh [--quick] [A] [B] [C]      (default: all three)
@@ -47,7 +47,7 @@ for s in "${scenes[@]}"; do
     -var e_inner 0.2 -var e_outer "${e_outer[$s]}" -var duration "${duration[$s]}" \
     "${lammps_times[@]}" -log log.lammps -screen none)
   echo "showcase $s: hard spheres in $dir/edmd" >&2
-  "$build/annulus-edmd" "$repo/tests/edmd/scenes/showcase_$s.yaml" -q -o "$dir/edmd" \
+  "$build/annulus-edmd" "$repo/examples/scenes/showcase_$s.yaml" -q -o "$dir/edmd" \
     "${engine_times[@]}"
   "$repo/tools/annulus-plot" "$dir/fields.txt" --out "$dir/figures" >/dev/null
   "$repo/tools/annulus-plot" "$dir/edmd/fields.txt" --out "$dir/edmd/figures" >/dev/null

@@ -37,6 +37,15 @@ double AnnulusArgs::number(LAMMPS *lmp, const std::string &command, int narg, ch
   return value;
 }
 
+double AnnulusArgs::positive_number(LAMMPS *lmp, const std::string &command, int narg, char **arg,
+                                    int iarg, const std::string &what)
+{
+  const double value = number(lmp, command, narg, arg, iarg, what);
+  if (value <= 0.0)
+    lmp->error->all(FLERR, iarg, "{}: {} must be > 0, got '{}'", command, what, arg[iarg]);
+  return value;
+}
+
 long AnnulusArgs::whole_number(LAMMPS *lmp, const std::string &command, int narg, char **arg,
                                int iarg, const std::string &what, long lowest, long highest)
 {

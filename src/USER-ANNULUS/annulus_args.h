@@ -16,6 +16,9 @@ namespace AnnulusArgs {
   // subnormal number is taken as it is; one that underflows to 0 is an error.
   double number(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
                 const std::string &what);
+  // The same, > 0.
+  double positive_number(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
+                         const std::string &what);
   // arg[iarg] as a whole number in [lowest, highest].
   long whole_number(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
                     const std::string &what, long lowest, long highest);

@@ -8,7 +8,7 @@
 namespace annulus {
 
 namespace {
-  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  constexpr double kTwoPi = BaseDrive::kTwoPi;
 
   // The shortest of %.15g, %.16g, %.17g that reads back as the same double.
   std::string number(double value)

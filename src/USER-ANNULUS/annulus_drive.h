@@ -1,9 +1,10 @@
 // Base drive kinematics of a vibrated bed: exact position and velocity of the
-// base at any time for the three drives of PHYSICS.md section 3.
+// base at any time for the three drives of docs/physics.rst section 3.
 // LAMMPS-free: used by fix annulus/base and by the reference engine.
 #ifndef ANNULUS_DRIVE_H
 #define ANNULUS_DRIVE_H
 
+#include <cmath>
 #include <string>
 
 namespace annulus {
@@ -53,6 +54,28 @@ class BaseDrive {
   double velocity(double t) const;
   // Largest |velocity| over a period.
   double peak_speed() const;
+  // The top and the bottom of the base's stroke, z0 + |A| and z0 - |A|.
+  double top() const { return mean_height_ + std::fabs(amplitude_); }
+  double bottom() const { return mean_height_ - std::fabs(amplitude_); }
+  // The turning points: the times at which the base turns (the sawtooth and
+  // the sine at their top and bottom, half a period apart) or jumps back (the
+  // ramp, a period apart), numbered by integers k (as doubles) with k = 0 the
+  // first at or after the clock's origin. Between two of them the sawtooth
+  // and the ramp move at constant velocity.
+  double turning_point(double k) const
+  {
+    return time_origin_ + (turning_offset() + k * turning_cycles() - phase_ / kTwoPi) / frequency_;
+  }
+  // The k of the last turning point at or before t.
+  double last_turning_point(double t) const
+  {
+    double k = std::floor((frequency_ * (t - time_origin_) + phase_ / kTwoPi - turning_offset()) /
+                          turning_cycles());
+    while (turning_point(k) > t) k -= 1.0;
+    while (turning_point(k + 1.0) <= t) k += 1.0;
+    return k;
+  }
+  static constexpr double kTwoPi = 6.283185307179586476925286766559;
   double period() const { return 1.0 / frequency_; }
 
   // "" when the clock at time t is within kMaxClockPeriods of the time
@@ -73,6 +96,9 @@ class BaseDrive {
   // Fraction of the period elapsed since the last upward zero crossing of the
   // sine with the same phase, in [0, 1).
   double cycle_fraction(double t) const;
+  // Periods between turning points, and the cycle fraction of the first.
+  double turning_cycles() const { return shape_ == DriveShape::Ramp ? 1.0 : 0.5; }
+  double turning_offset() const { return shape_ == DriveShape::Ramp ? 0.5 : 0.25; }
 
   DriveShape shape_ = DriveShape::Sawtooth;
   double amplitude_ = 0.0;

@@ -1,5 +1,5 @@
 // Time-averaged fields of grains on a CylindricalGrid, with standard errors
-// from block averaging (PHYSICS.md section 6).
+// from block averaging (docs/physics.rst section 6).
 // LAMMPS-free: used by compute annulus/bin, fix annulus/ave and the engine.
 //
 // Definitions (per (r, z) bin, over the whole averaging window):

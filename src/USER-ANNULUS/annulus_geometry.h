@@ -89,6 +89,18 @@ class AnnulusGeometry {
     return c;
   }
 
+  // The radii between which the centre of a sphere of `radius` keeps at
+  // least `clearance` from the walls: from 0 without an inner wall. Where
+  // grains are placed.
+  double lowest_centre_radius(double radius, double clearance = 0.0) const
+  {
+    return has_inner() ? inner_radius_ + radius + clearance : 0.0;
+  }
+  double highest_centre_radius(double radius, double clearance = 0.0) const
+  {
+    return outer_radius_ - radius - clearance;
+  }
+
   // True when the centre lies in the annulus, walls included.
   bool contains_centre(double x, double y) const
   {

@@ -57,10 +57,113 @@ int count(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
 
 }    // namespace
 
+// The arguments of the compute, before the grid is made of them.
+struct ComputeAnnulusBin::Arguments {
+  double r_lo = -1.0, r_hi = -1.0, z_lo = 0.0, z_hi = 0.0, x0 = 0.0, y0 = 0.0;
+  double dr = 0.0, dz = 0.0;
+  bool have_radii = false, have_z = false, have_bin = false, have_axis = false;
+  bool z_from_base = false, in_diameters = true, diameter_given = false;
+  std::string base_id;
+  int ntheta = 1, z_arg = -1, bin_arg = -1;
+};
+
+/* ----------------------------------------------------------------------
+   one keyword at arg[iarg] into `a` (or the compute's own settings);
+   returns the index of the next one
+------------------------------------------------------------------------- */
+
+int ComputeAnnulusBin::parse_keyword(int narg, char **arg, int iarg, Arguments &a)
+{
+  const std::string word = arg[iarg];
+  if (word == "wall") {
+    if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing fix ID after 'wall'");
+    wall_id = arg[iarg + 1];
+    auto *wall = wall_fix();
+    if (!wall)
+      error->all(FLERR, iarg + 1, "Compute annulus/bin: '{}' is not a fix annulus/wall",
+                 arg[iarg + 1]);
+    a.r_lo = wall->get_geometry().inner_radius();
+    a.r_hi = wall->get_geometry().outer_radius();
+    if (!a.have_axis) {
+      a.x0 = wall->get_geometry().x0();
+      a.y0 = wall->get_geometry().y0();
+    }
+    a.have_radii = true;
+    return iarg + 2;
+  } else if (word == "radii") {
+    a.r_lo = number(lmp, narg, arg, iarg + 1, "inner radius");
+    a.r_hi = number(lmp, narg, arg, iarg + 2, "outer radius");
+    if (a.r_lo < 0.0 || a.r_hi <= a.r_lo)
+      error->all(FLERR, iarg + 1, "Compute annulus/bin: radii need 0 <= R_i < R_o, got {} {}",
+                 arg[iarg + 1], arg[iarg + 2]);
+    a.have_radii = true;
+    return iarg + 3;
+  } else if (word == "z") {
+    if (iarg + 1 < narg && strcmp(arg[iarg + 1], "base") == 0) {
+      a.z_from_base = true;
+    } else {
+      a.z_lo = number(lmp, narg, arg, iarg + 1, "z_lo");
+    }
+    a.z_hi = number(lmp, narg, arg, iarg + 2, "z_hi");
+    a.z_arg = iarg + 2;
+    a.have_z = true;
+    return iarg + 3;
+  } else if (word == "bin") {
+    a.dr = number(lmp, narg, arg, iarg + 1, "radial bin width");
+    a.dz = number(lmp, narg, arg, iarg + 2, "vertical bin width");
+    if (a.dr <= 0.0 || a.dz <= 0.0)
+      error->all(FLERR, iarg + 1, "Compute annulus/bin: bin widths must be > 0, got {} {}",
+                 arg[iarg + 1], arg[iarg + 2]);
+    if (iarg + 3 >= narg) error->all(FLERR, "Compute annulus/bin: 'bin' needs 'sigma' or 'box'");
+    if (strcmp(arg[iarg + 3], "sigma") == 0)
+      a.in_diameters = true;
+    else if (strcmp(arg[iarg + 3], "box") == 0)
+      a.in_diameters = false;
+    else
+      error->all(FLERR, iarg + 3, "Compute annulus/bin: bin units must be sigma or box, got '{}'",
+                 arg[iarg + 3]);
+    a.have_bin = true;
+    a.bin_arg = iarg;
+    return iarg + 4;
+  } else if (word == "axis") {
+    a.x0 = number(lmp, narg, arg, iarg + 1, "axis x0");
+    a.y0 = number(lmp, narg, arg, iarg + 2, "axis y0");
+    a.have_axis = true;
+    return iarg + 3;
+  } else if (word == "diameter") {
+    diameter = number(lmp, narg, arg, iarg + 1, "diameter");
+    if (diameter <= 0.0)
+      error->all(FLERR, iarg + 1, "Compute annulus/bin: diameter must be > 0, got '{}'",
+                 arg[iarg + 1]);
+    a.diameter_given = true;
+    return iarg + 2;
+  } else if (word == "sectors") {
+    a.ntheta = count(lmp, narg, arg, iarg + 1, "sectors");
+    return iarg + 2;
+  } else if (word == "weighting") {
+    if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing value for weighting");
+    if (strcmp(arg[iarg + 1], "centre") == 0 || strcmp(arg[iarg + 1], "center") == 0)
+      overlap = false;
+    else if (strcmp(arg[iarg + 1], "overlap") == 0)
+      overlap = true;
+    else
+      error->all(FLERR, iarg + 1,
+                 "Compute annulus/bin: weighting must be centre or overlap, got '{}'",
+                 arg[iarg + 1]);
+    return iarg + 2;
+  } else if (word == "base") {
+    if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing fix ID after 'base'");
+    a.base_id = arg[iarg + 1];
+    return iarg + 2;
+  } else {
+    error->all(FLERR, iarg, "Compute annulus/bin: unknown keyword '{}'", word);
+  }
+}
+
 /* ----------------------------------------------------------------------
    compute ID group annulus/bin (wall FIX-ID | radii R_i R_o) z (z_lo|base) z_hi
        bin dr dz (sigma|box) [axis x0 y0] [diameter d] [sectors N]
-       [weighting centre|overlap]
+       [weighting centre|overlap] [base ID]
 ------------------------------------------------------------------------- */
 
 ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
@@ -77,108 +180,23 @@ ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
                "got dimension {}",
                domain->dimension);
 
-  double r_lo = -1.0, r_hi = -1.0, z_lo = 0.0, z_hi = 0.0, x0 = 0.0, y0 = 0.0;
-  double dr = 0.0, dz = 0.0;
-  bool have_radii = false, have_z = false, have_bin = false, have_axis = false;
-  bool z_from_base = false, in_diameters = true, diameter_given = false;
-  int ntheta = 1, z_arg = -1, bin_arg = -1;
-
-  int iarg = 3;
-  while (iarg < narg) {
-    const std::string word = arg[iarg];
-    if (word == "wall") {
-      if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing fix ID after 'wall'");
-      wall_id = arg[iarg + 1];
-      auto *wall = wall_fix();
-      if (!wall)
-        error->all(FLERR, iarg + 1, "Compute annulus/bin: '{}' is not a fix annulus/wall",
-                   arg[iarg + 1]);
-      r_lo = wall->get_geometry().inner_radius();
-      r_hi = wall->get_geometry().outer_radius();
-      if (!have_axis) {
-        x0 = wall->get_geometry().x0();
-        y0 = wall->get_geometry().y0();
-      }
-      have_radii = true;
-      iarg += 2;
-    } else if (word == "radii") {
-      r_lo = number(lmp, narg, arg, iarg + 1, "inner radius");
-      r_hi = number(lmp, narg, arg, iarg + 2, "outer radius");
-      if (r_lo < 0.0 || r_hi <= r_lo)
-        error->all(FLERR, iarg + 1, "Compute annulus/bin: radii need 0 <= R_i < R_o, got {} {}",
-                   arg[iarg + 1], arg[iarg + 2]);
-      have_radii = true;
-      iarg += 3;
-    } else if (word == "z") {
-      if (iarg + 1 < narg && strcmp(arg[iarg + 1], "base") == 0) {
-        z_from_base = true;
-      } else {
-        z_lo = number(lmp, narg, arg, iarg + 1, "z_lo");
-      }
-      z_hi = number(lmp, narg, arg, iarg + 2, "z_hi");
-      z_arg = iarg + 2;
-      have_z = true;
-      iarg += 3;
-    } else if (word == "bin") {
-      dr = number(lmp, narg, arg, iarg + 1, "radial bin width");
-      dz = number(lmp, narg, arg, iarg + 2, "vertical bin width");
-      if (dr <= 0.0 || dz <= 0.0)
-        error->all(FLERR, iarg + 1, "Compute annulus/bin: bin widths must be > 0, got {} {}",
-                   arg[iarg + 1], arg[iarg + 2]);
-      if (iarg + 3 >= narg) error->all(FLERR, "Compute annulus/bin: 'bin' needs 'sigma' or 'box'");
-      if (strcmp(arg[iarg + 3], "sigma") == 0)
-        in_diameters = true;
-      else if (strcmp(arg[iarg + 3], "box") == 0)
-        in_diameters = false;
-      else
-        error->all(FLERR, iarg + 3, "Compute annulus/bin: bin units must be sigma or box, got '{}'",
-                   arg[iarg + 3]);
-      have_bin = true;
-      bin_arg = iarg;
-      iarg += 4;
-    } else if (word == "axis") {
-      x0 = number(lmp, narg, arg, iarg + 1, "axis x0");
-      y0 = number(lmp, narg, arg, iarg + 2, "axis y0");
-      have_axis = true;
-      iarg += 3;
-    } else if (word == "diameter") {
-      diameter = number(lmp, narg, arg, iarg + 1, "diameter");
-      if (diameter <= 0.0)
-        error->all(FLERR, iarg + 1, "Compute annulus/bin: diameter must be > 0, got '{}'",
-                   arg[iarg + 1]);
-      diameter_given = true;
-      iarg += 2;
-    } else if (word == "sectors") {
-      ntheta = count(lmp, narg, arg, iarg + 1, "sectors");
-      iarg += 2;
-    } else if (word == "weighting") {
-      if (iarg + 1 >= narg) error->all(FLERR, "Compute annulus/bin: missing value for weighting");
-      if (strcmp(arg[iarg + 1], "centre") == 0 || strcmp(arg[iarg + 1], "center") == 0)
-        overlap = false;
-      else if (strcmp(arg[iarg + 1], "overlap") == 0)
-        overlap = true;
-      else
-        error->all(FLERR, iarg + 1,
-                   "Compute annulus/bin: weighting must be centre or overlap, got '{}'",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      error->all(FLERR, iarg, "Compute annulus/bin: unknown keyword '{}'", word);
-    }
-  }
-  if (!have_radii) error->all(FLERR, "Compute annulus/bin: needs 'wall FIX-ID' or 'radii R_i R_o'");
-  if (!have_z) error->all(FLERR, "Compute annulus/bin: needs 'z z_lo z_hi' (z_lo may be 'base')");
-  if (!have_bin) error->all(FLERR, "Compute annulus/bin: needs 'bin dr dz sigma|box'");
-  if (z_from_base) {
-    auto bases = modify->get_fix_by_style("^annulus/base");
-    if (bases.empty())
+  Arguments a;
+  for (int iarg = 3; iarg < narg;) iarg = parse_keyword(narg, arg, iarg, a);
+  if (!a.have_radii)
+    error->all(FLERR, "Compute annulus/bin: needs 'wall FIX-ID' or 'radii R_i R_o'");
+  if (!a.have_z) error->all(FLERR, "Compute annulus/bin: needs 'z z_lo z_hi' (z_lo may be 'base')");
+  if (!a.have_bin) error->all(FLERR, "Compute annulus/bin: needs 'bin dr dz sigma|box'");
+  if (a.z_from_base || !a.base_id.empty()) {
+    const FixAnnulusBase *base = FixAnnulusBase::find(lmp, "Compute annulus/bin", a.base_id);
+    if (a.z_from_base && !base)
       error->all(FLERR, "Compute annulus/bin: 'z base' needs a fix annulus/base defined first");
-    z_lo = dynamic_cast<FixAnnulusBase *>(bases.front())->get_drive().mean_height();
+    if (a.z_from_base) a.z_lo = base->get_drive().mean_height();
   }
-  if (z_hi <= z_lo)
-    error->all(FLERR, z_arg, "Compute annulus/bin: z_hi {} must be above z_lo {}", z_hi, z_lo);
+  if (a.z_hi <= a.z_lo)
+    error->all(FLERR, a.z_arg, "Compute annulus/bin: z_hi {} must be above z_lo {}", a.z_hi,
+               a.z_lo);
 
-  if (!diameter_given) {
+  if (!a.diameter_given) {
     double local = 0.0;
     for (int i = 0; i < atom->nlocal; i++)
       if (atom->mask[i] & groupbit) local = std::max(local, 2.0 * atom->radius[i]);
@@ -186,40 +204,40 @@ ComputeAnnulusBin::ComputeAnnulusBin(LAMMPS *lmp, int narg, char **arg) :
     if (diameter <= 0.0)
       error->all(FLERR, "Compute annulus/bin: no grains in the group yet; give 'diameter d'");
   }
-  if (in_diameters) {
-    dr *= diameter;
-    dz *= diameter;
+  if (a.in_diameters) {
+    a.dr *= diameter;
+    a.dz *= diameter;
   }
 
   // Whole bins: the widths are rounded so that the bins tile the ranges (the
   // core's one rule, which refuses widths that give too many bins).
   annulus::GridSpec spec;
-  spec.r_lo = r_lo;
-  spec.r_hi = r_hi;
-  spec.z_lo = z_lo;
-  spec.z_hi = z_hi;
-  spec.ntheta = ntheta;
-  spec.x0 = x0;
-  spec.y0 = y0;
+  spec.r_lo = a.r_lo;
+  spec.r_hi = a.r_hi;
+  spec.z_lo = a.z_lo;
+  spec.z_hi = a.z_hi;
+  spec.ntheta = a.ntheta;
+  spec.x0 = a.x0;
+  spec.y0 = a.y0;
   const std::string bin_words =
-      fmt::format("'bin {} {} {}'", arg[bin_arg + 1], arg[bin_arg + 2], arg[bin_arg + 3]);
+      fmt::format("'bin {} {} {}'", arg[a.bin_arg + 1], arg[a.bin_arg + 2], arg[a.bin_arg + 3]);
   for (int k = 0; k < 2; ++k) {
     const char *what = k == 0 ? "radial" : "vertical";
     try {
       if (k == 0)
-        spec.nr = annulus::bin_count(r_lo, r_hi, dr);
+        spec.nr = annulus::bin_count(a.r_lo, a.r_hi, a.dr);
       else
-        spec.nz = annulus::bin_count(z_lo, z_hi, dz);
+        spec.nz = annulus::bin_count(a.z_lo, a.z_hi, a.dz);
     } catch (const std::invalid_argument &e) {
-      error->all(FLERR, bin_arg + 1 + k, "Compute annulus/bin: {} bin width {} in {}{}: {}", what,
-                 arg[bin_arg + 1 + k], bin_words,
-                 in_diameters ? fmt::format(" (sigma {})", diameter) : std::string(), e.what());
+      error->all(FLERR, a.bin_arg + 1 + k, "Compute annulus/bin: {} bin width {} in {}{}: {}", what,
+                 arg[a.bin_arg + 1 + k], bin_words,
+                 a.in_diameters ? fmt::format(" (sigma {})", diameter) : std::string(), e.what());
     }
   }
   try {
     grid = annulus::CylindricalGrid(spec);
   } catch (const std::invalid_argument &e) {
-    error->all(FLERR, bin_arg + 1, "Compute annulus/bin: {}: {}", bin_words, e.what());
+    error->all(FLERR, a.bin_arg + 1, "Compute annulus/bin: {}: {}", bin_words, e.what());
   }
 
   array_flag = 1;

@@ -43,6 +43,9 @@ class ComputeAnnulusBin : public Compute {
   class FixAnnulusWall *wall_fix() const;
 
  private:
+  struct Arguments;
+  int parse_keyword(int narg, char **arg, int iarg, Arguments &a);
+
   std::string wall_id;
   double diameter;    // sigma: given, or the largest in the group
   bool overlap;

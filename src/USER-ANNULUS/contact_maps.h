@@ -1,5 +1,5 @@
 // Maps between the restitution coefficient of one normal contact and the
-// parameters of the soft-sphere contact law (PHYSICS.md section 5).
+// parameters of the soft-sphere contact law (docs/physics.rst section 5).
 // LAMMPS-free: used by the fixes' stability checks, the tests and the tools.
 //
 // Conventions follow LAMMPS:

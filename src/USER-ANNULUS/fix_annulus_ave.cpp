@@ -5,6 +5,7 @@
 #include "fix_annulus_ave.h"
 
 #include "annulus_args.h"
+#include "annulus_study.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -62,7 +63,7 @@ double number(LAMMPS *lmp, int narg, char **arg, int iarg, const char *what)
    fix ID group annulus/ave Nevery compute-ID file FILE [block N] [write N]
        [min_weight W] [band z1 z2] [reduced yes|no] [gravity g]
        [wall_band b] [bulk_fraction q] [height_fraction f] [flux_fraction p]
-       [significance k] [cell_significance s]
+       [significance k] [cell_significance s] [base ID]
 ------------------------------------------------------------------------- */
 
 FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
@@ -132,15 +133,19 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
                    arg[iarg + 1]);
       gravity_given = true;
       iarg += 2;
+    } else if (word == "base") {
+      if (iarg + 1 >= narg) error->all(FLERR, "Fix annulus/ave: missing fix ID after 'base'");
+      base_id = arg[iarg + 1];
+      iarg += 2;
     } else {
       error->all(FLERR, iarg, "Fix annulus/ave: unknown keyword '{}'", word);
     }
   }
   if (settings.reduced && !gravity_given) {
     if (strcmp(update->unit_style, "si") == 0)
-      settings.gravity = 9.81;
+      settings.gravity = annulus::reference::kGravity;
     else if (strcmp(update->unit_style, "cgs") == 0)
-      settings.gravity = 981.0;
+      settings.gravity = annulus::reference::kGravityCgs;
     else
       error->all(FLERR, "Fix annulus/ave: reduced units need 'gravity g' with units {}",
                  update->unit_style);
@@ -153,8 +158,10 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
   settings.samples_per_block = samples_per_block;
   if (!band_given) {
     // The study's band: 2.5 to 5 grain diameters above the bottom of the grid.
-    settings.band_lo = grid.spec().z_lo + 2.5 * settings.diameter;
-    settings.band_hi = grid.spec().z_lo + 5.0 * settings.diameter;
+    const annulus::HeightBand band =
+        annulus::default_temperature_band(grid.spec().z_lo, settings.diameter);
+    settings.band_lo = band.lo;
+    settings.band_hi = band.hi;
   }
   // Wall bands that do not fit the grid: an error when asked for, else no
   // roll analysis (a grid for other fields), said once.
@@ -239,18 +246,12 @@ void FixAnnulusAve::init()
     }
   MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
   if (total[1] > 0.0) settings.mass = total[0] / total[1];
-  // The classifier leaves out the rows the base sweeps (the first base fix).
-  for (auto *fix : modify->get_fix_by_style("^annulus/base"))
-    if (auto *base = dynamic_cast<FixAnnulusBase *>(fix)) {
-      const annulus::BaseDrive &drive = base->get_drive();
-      settings.roll_z_min = drive.mean_height() + std::fabs(drive.amplitude()) + settings.diameter;
-      break;
-    }
+  // The classifier leaves out the rows the base sweeps.
+  if (const FixAnnulusBase *base = FixAnnulusBase::find(lmp, "Fix annulus/ave", base_id))
+    settings.roll_z_min = annulus::roll_rows_bottom(base->get_drive().top(), settings.diameter);
   if (auto *wall = bins->wall_fix()) {
-    settings.inner_radius = wall->get_geometry().inner_radius();
-    settings.outer_radius = wall->get_geometry().outer_radius();
-    settings.inner_restitution = wall->get_restitution(annulus::Wall::Inner);
-    settings.outer_restitution = wall->get_restitution(annulus::Wall::Outer);
+    annulus::set_walls(settings, wall->get_geometry(), wall->get_restitution(annulus::Wall::Inner),
+                       wall->get_restitution(annulus::Wall::Outer));
   }
 }
 

@@ -34,6 +34,7 @@ class FixAnnulusAve : public Fix {
 
  private:
   std::string compute_id, path;
+  std::string base_id;    // keyword base: the fix annulus/base whose stroke is left out
   // Where the set is written: FILE, then the fallbacks (the working
   // directory, the system's temporary directory); `destination` is the one
   // in use, never going back.

@@ -13,6 +13,7 @@ FixStyle(annulus/base,FixAnnulusBase);
 #ifndef LMP_FIX_ANNULUS_BASE_H
 #define LMP_FIX_ANNULUS_BASE_H
 
+#include "fix_annulus_base_audit.h"
 #include "fix_annulus_boundary.h"
 
 #include "annulus_drive.h"
@@ -31,6 +32,12 @@ class FixAnnulusBase : public FixAnnulusBoundary {
 
   const annulus::BaseDrive &get_drive() const { return drive; }
 
+  // The base another style (`command`, e.g. "Fix annulus/wall") works with:
+  // the fix of ID `id`, which must be a fix annulus/base, or with an empty
+  // `id` the only one defined, nullptr for none. Several bases and no `id`
+  // are an error that names them and the keyword 'base ID'.
+  static FixAnnulusBase *find(LAMMPS *lmp, const std::string &command, const std::string &id);
+
  protected:
   bool may_touch(int i, double margin) const override;
   std::vector<double> restart_extra_values() const override;
@@ -41,27 +48,7 @@ class FixAnnulusBase : public FixAnnulusBoundary {
   annulus::BaseDrive drive;    // with its time origin (the clock's zero)
   bool impact_speed_set;
 
-  // Energy check every energy_check_every steps (0: none), see
-  // docs/fix_annulus_base.rst.
-  bigint energy_check_every;
-  annulus::EnergyBudget budget;
-  double worst_energy_excess;    // largest excess / tolerance of the run
-  bool energy_warned;
-  bool pair_energy_counted;    // pair_style granular with Hooke or Hertz normal models
-  double grains_counted;       // in the group at the last energy evaluation
-
-  // The energy of the scene and what its boundaries supplied, summed over
-  // ranks (collective).
-  struct SceneEnergy {
-    double mechanical;    // kinetic + rotational + gravitational + all contacts' elastic
-    double kinetic;       // translational + rotational
-    double elastic;       // grain-grain and boundary contacts
-    double scale;         // kinetic + elastic + weight x diameter of every grain
-    double work, dissipated;
-    bool finite;
-  };
-  SceneEnergy scene_energy();
-  double pair_elastic_energy(bool &finite);
+  AnnulusEnergyAudit audit;    // keyword energy_check, see docs/fix_annulus_base.rst
 };
 
 }    // namespace LAMMPS_NS

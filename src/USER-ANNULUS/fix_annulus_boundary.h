@@ -1,6 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
    USER-ANNULUS: common machinery of the boundary fixes annulus/base and
-   annulus/wall. Not a style itself.
+   annulus/wall. Not a style itself. Implemented in fix_annulus_boundary.cpp
+   (set-up, checks, tallies), fix_annulus_boundary_contact.cpp (the contact
+   forces and run boundaries) and fix_annulus_boundary_restart.cpp (per-atom
+   data and restart files).
 
    Each fix owns one or more surfaces (base; inner wall, outer wall, lid).
    Every surface has its own LAMMPS GranularModel, built from the fix's
@@ -14,11 +17,11 @@
 
 #include "fix.h"
 
-#include "contact_maps.h"
+#include "annulus_restart_layout.h"
+#include "fix_annulus_contact_model.h"
 
 #include "update.h"
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -66,8 +69,6 @@ class FixAnnulusBoundary : public Fix {
  protected:
   struct Surface {
     std::string name;    // "base", "inner wall", ...
-    double restitution = 1.0;
-    double stiffness = 0.0;
     // Radius of curvature handed to the contact model as the wall's radius:
     // 0 for a plane, +R for a convex cylinder, -R for a concave one.
     double curvature_radius = 0.0;
@@ -81,6 +82,9 @@ class FixAnnulusBoundary : public Fix {
     double run_max_overlap = 0.0;    // the same, largest since the run's setup
     double contacts = 0.0;           // grains in contact this step
     bool overlap_warned = false;     // this rank warned of a deep overlap in this run
+    // The model holds the stiffness and restitution it was built with.
+    double restitution() const { return AnnulusContactModel::restitution_of(model); }
+    double stiffness() const { return AnnulusContactModel::stiffness_of(model); }
   };
 
   // Overlap (/ grain diameter) above which a contact is warned of, once per
@@ -151,17 +155,24 @@ class FixAnnulusBoundary : public Fix {
   // Smallest contact duration on a surface, for the stability check.
   double contact_time(const Surface &surface, double min_mass, double min_radius) const;
 
+  // The fix's granular model, from its "granular ..." words.
+  const AnnulusContactModel contact_model;
   std::vector<Surface> surfaces;
   int first_fix_keyword;    // index of the first argument after the granular model
-  double default_stiffness, default_restitution;
-  double impact_speed;    // for the Hertz contact-time estimate, 0 if unknown
+  double impact_speed;      // for the Hertz contact-time estimate, 0 if unknown
   double dt;
   int nlevels_respa;
 
  private:
-  std::vector<std::string> model_words;    // "hooke k e damping ... tangential ..."
-  annulus::NormalLaw normal_law;
-  double force_exponent;    // F_n ~ delta^p: stored energy = F_n delta / (p + 1)
+  // Per-atom state the fix keeps to replay the last step's force at a run's
+  // setup: x (3), v (3), omega (3), time, valid flag.
+  static constexpr int kStateSize = 11;
+  static constexpr int kStateTime = 9;
+  static constexpr int kStateValid = 10;
+  // Force (3) and torque (3) of the last step in each surface's block, after
+  // the model's history and the damping prefactor.
+  static constexpr int kForceValues = 6;
+
   // Per atom and surface the fixes keep the contact model's history and, in
   // the last slot, the damping prefactor of the last step's contact (0 when
   // there was none), which times the damping of a contact's first and last
@@ -186,29 +197,21 @@ class FixAnnulusBoundary : public Fix {
   bool totals_valid;
   bool history_callbacks;
   bool order_warned;
-  // The layout of the contact history in the restart file being read (see
-  // restart() and unpack_restart()).
-  struct RestartLayout {
-    bool known = false;         // a restart with a layout was read
-    bool old_format = false;    // written before the layout was stored
-    int size_block = 0;         // values per atom and surface in the file
-    int memory_slot = 0;        // in the file's block
-    bool forces = false;        // the file's blocks hold the last forces, and they apply
-    // Ranges copied from the file's block into ours: (from, to, count).
-    std::vector<std::array<int, 3>> copies;
-  };
-  RestartLayout restart_layout;
+  // How the contact histories of the restart file being read convert into
+  // this fix's (see restart() and unpack_restart()).
+  bool restart_read;    // a record with a layout was read
+  annulus::HistoryConversion restart_conversion;
+  bool restart_forces;    // the file's last forces apply here
   std::vector<int> candidates;
   bigint candidates_step = -1;    // when the candidates were found, -1 for never
   int candidates_nlocal = 0;
 
-  void parse_granular_model(int narg, char **arg);
   const std::vector<int> &contact_candidates();
   // Warns (once) of a fix defined after this one that adds forces.
   void warn_of_later_force_fixes();
   // The contact-history layout of the fix's model and a fingerprint of the
   // model and geometry, as written to restart files.
-  std::vector<double> restart_layout_values() const;
+  annulus::HistoryLayout history_layout() const;
   double restart_fingerprint() const;
   bool replaying(int i) const { return update->setupflag && replayed[i]; }
   void apply_force(Surface &surface, int i, const double force[3], const double torque[3]);

@@ -4,10 +4,11 @@
 
 #include "fix_annulus_wall.h"
 
+#include "fix_annulus_base.h"
+
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
-#include "modify.h"
 #include "update.h"
 
 #include <cmath>
@@ -35,7 +36,7 @@ enum WallOutput {
    fix ID group annulus/wall granular <model ...> inner R_i|none outer R_o
        [restitution/inner e] [restitution/outer e] [stiffness/inner k]
        [stiffness/outer k] [axis x0 y0] [lid z] [restitution/lid e]
-       [stiffness/lid k] [impact_speed v]
+       [stiffness/lid k] [impact_speed v] [base ID]
 ------------------------------------------------------------------------- */
 
 FixAnnulusWall::FixAnnulusWall(LAMMPS *lmp, int narg, char **arg) :
@@ -46,9 +47,10 @@ FixAnnulusWall::FixAnnulusWall(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix annulus/wall cannot be used with a periodic x or y");
 
   double inner_radius = -1.0, outer_radius = -1.0, x0 = 0.0, y0 = 0.0;
-  double e_inner = default_restitution, e_outer = default_restitution;
-  double e_lid = default_restitution;
-  double k_inner = default_stiffness, k_outer = default_stiffness, k_lid = default_stiffness;
+  const double e_default = contact_model.default_restitution();
+  const double k_default = contact_model.default_stiffness();
+  double e_inner = e_default, e_outer = e_default, e_lid = e_default;
+  double k_inner = k_default, k_outer = k_default, k_lid = k_default;
   bool have_lid = false;
   int inner_arg = -1, lid_setting_arg = -1;
 
@@ -101,6 +103,10 @@ FixAnnulusWall::FixAnnulusWall(LAMMPS *lmp, int narg, char **arg) :
       impact_speed = positive_arg(narg, arg, iarg + 1, "impact_speed");
       impact_speed_set = true;
       iarg += 2;
+    } else if (word == "base") {
+      if (iarg + 1 >= narg) error->all(FLERR, "Fix annulus/wall: missing fix ID after 'base'");
+      base_id = arg[iarg + 1];
+      iarg += 2;
     } else {
       error->all(FLERR, iarg, "Fix annulus/wall: unknown keyword '{}'", word);
     }
@@ -137,12 +143,13 @@ FixAnnulusWall::FixAnnulusWall(LAMMPS *lmp, int narg, char **arg) :
 
 void FixAnnulusWall::init()
 {
-  // Without a speed of its own, take the base's for the Hertz estimate.
-  if (!impact_speed_set) {
-    for (auto *fix : modify->get_fix_by_style("^annulus/base")) {
-      auto *base = dynamic_cast<FixAnnulusBoundary *>(fix);
-      if (base) impact_speed = base->get_impact_speed();
-    }
+  // Without a speed of its own, take the base's for the Hertz estimate (a
+  // Hooke contact's time needs none).
+  const bool needs_speed =
+      !impact_speed_set && contact_model.normal_law() == annulus::NormalLaw::Hertz;
+  if (needs_speed || !base_id.empty()) {
+    const FixAnnulusBase *base = FixAnnulusBase::find(lmp, "Fix annulus/wall", base_id);
+    if (base && !impact_speed_set) impact_speed = base->get_impact_speed();
   }
 
   double max_radius = 0.0, local_max = 0.0;
@@ -250,7 +257,7 @@ std::string FixAnnulusWall::geometry_description() const
 double FixAnnulusWall::get_restitution(Wall wall) const
 {
   const int k = (wall == Wall::Inner) ? inner_index : outer_index;
-  return k >= 0 ? surfaces[k].restitution : 0.0;
+  return k >= 0 ? surfaces[k].restitution() : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

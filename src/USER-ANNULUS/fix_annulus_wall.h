@@ -39,6 +39,7 @@ class FixAnnulusWall : public FixAnnulusBoundary {
   int inner_index, outer_index, lid_index;    // into surfaces, -1 when absent
   double lid_height;
   bool impact_speed_set;
+  std::string base_id;    // keyword base: the fix annulus/base whose impact speed is taken
 
   void contact_with_wall(annulus::Wall wall, int surface_index, int i);
 };

@@ -1,4 +1,4 @@
-// Cylindrical (r, z) binning (PHYSICS.md section 6): the exact area of two
+// Cylindrical (r, z) binning (docs/physics.rst section 6): the exact area of two
 // intersecting disks and the exact volume of a sphere in each annular bin.
 //
 // References, all independent of the code under test:

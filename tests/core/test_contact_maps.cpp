@@ -1,4 +1,4 @@
-// Restitution <-> contact-law maps (PHYSICS.md section 5): Hooke closed forms,
+// Restitution <-> contact-law maps (docs/physics.rst section 5): Hooke closed forms,
 // the damping coefficient alpha(e) of LAMMPS's damping coeff_restitution for
 // Hooke and Hertz, and the scale-free Hertz impact integration.
 //
@@ -23,7 +23,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846264338327950288;
 const std::vector<double> kRestitutions = {0.1, 0.2, 0.62, 0.79, 0.91, 1.0, 1.2};
 
-// Reference grain (PHYSICS.md section 2) and stiffnesses of the style tests.
+// Reference grain (docs/physics.rst section 2) and stiffnesses of the style tests.
 constexpr double kMass = 1.874e-4;           // kg; m_eff for a wall or the base
 constexpr double kPairMass = 0.5 * kMass;    // m_eff of two equal grains
 constexpr double kHookeK = 1.0e5;            // N/m
@@ -91,7 +91,7 @@ Impact integrate_hooke(double k, double m, double gamma_n, double v0)
 
 // --- alpha(e) ---------------------------------------------------------------
 
-// PHYSICS.md section 5: alpha = c (-ln e) / sqrt(pi^2 + ln^2 e), c = 2 for
+// docs/physics.rst section 5: alpha = c (-ln e) / sqrt(pi^2 + ln^2 e), c = 2 for
 // Hooke (from t_c and e of the linear oscillator) and sqrt(5) for Hertz.
 // Tolerance: a few ulp of alpha (< 2.3).
 TEST(ContactMaps, DampingCoefficientFormula)

@@ -1,4 +1,4 @@
-// Base drive kinematics (PHYSICS.md section 3): the symmetric sawtooth, the
+// Base drive kinematics (docs/physics.rst section 3): the symmetric sawtooth, the
 // ramp (asymmetric sawtooth) and the sine, with the sine's phase convention
 // for every shape (phase 0, t = 0: mean height, rising).
 //
@@ -27,7 +27,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846264338327950288;
 constexpr double kTwoPi = 2.0 * kPi;
 
-// The monolayer reference drive of PHYSICS.md section 2 (not dyadic).
+// The monolayer reference drive of docs/physics.rst section 2 (not dyadic).
 constexpr double kA = 1.12e-3;    // m
 constexpr double kF = 50.0;       // Hz
 
@@ -405,7 +405,7 @@ TEST(Drive, PeakSpeed)
   }
 }
 
-// PHYSICS.md section 3: mean |v_b| over a period is 4 A f for the sawtooth
+// docs/physics.rst section 3: mean |v_b| over a period is 4 A f for the sawtooth
 // and (2/pi) A omega for the sine. Midpoint rule with N = 4000 cells: the
 // kinks of |cos| at s = 1/4, 3/4 fall on cell boundaries, so the error is at
 // most max|f''| / (24 N^2) = 2 pi A f (2 pi)^2 / (24 N^2); the sawtooth's and
@@ -541,4 +541,59 @@ TEST(Drive, TimeOriginShiftsTheClockAndIsRefusedWhenUnresolved)
   EXPECT_NE(late.find("1000000"), std::string::npos) << late;
   EXPECT_NE(late.find("time origin 10"), std::string::npos) << late;
   EXPECT_NE(origin.clock_problem(std::nan("")), "");
+}
+
+// The stroke: z0 +- |A|, whatever the sign of A and the shape.
+TEST(Drive, TopAndBottomOfTheStroke)
+{
+  for (DriveShape shape : {DriveShape::Sawtooth, DriveShape::Ramp, DriveShape::Sine}) {
+    const BaseDrive up(shape, kA, kF, 0.0, -0.02), down(shape, -kA, kF, 0.0, -0.02);
+    EXPECT_EQ(up.top(), -0.02 + kA);
+    EXPECT_EQ(up.bottom(), -0.02 - kA);
+    EXPECT_EQ(down.top(), up.top());
+    EXPECT_EQ(down.bottom(), up.bottom());
+  }
+  // The positions never leave it.
+  const BaseDrive d(DriveShape::Sine, kA, kF, 0.7, 0.01);
+  for (int k = 0; k < 1000; ++k) {
+    const double z = d.position(k * 1.234e-4);
+    EXPECT_LE(z, d.top());
+    EXPECT_GE(z, d.bottom());
+  }
+}
+
+// Turning points: the sawtooth and the sine at the top and the bottom, half a
+// period apart; the ramp at its jump, a period apart; phase and time origin
+// move them; last_turning_point finds the one at or before any time.
+TEST(Drive, TurningPoints)
+{
+  const double P = 1.0 / kDyF;
+  const BaseDrive saw(DriveShape::Sawtooth, kDyA, kDyF), ramp(DriveShape::Ramp, kDyA, kDyF);
+  const BaseDrive sine(DriveShape::Sine, kDyA, kDyF);
+  EXPECT_EQ(saw.turning_point(0.0), 0.25 * P);
+  EXPECT_EQ(saw.turning_point(1.0), 0.75 * P);
+  EXPECT_EQ(saw.turning_point(-1.0), -0.25 * P);
+  EXPECT_EQ(sine.turning_point(2.0), 1.25 * P);
+  EXPECT_EQ(ramp.turning_point(0.0), 0.5 * P);
+  EXPECT_EQ(ramp.turning_point(1.0), 1.5 * P);
+  // Exact at dyadic times: the sawtooth at its top, then its bottom.
+  EXPECT_EQ(saw.position(saw.turning_point(0.0)), kDyA);
+  EXPECT_EQ(saw.position(saw.turning_point(1.0)), -kDyA);
+  // The velocity is constant between two turning points and changes at each.
+  for (double k = -3.0; k <= 3.0; k += 1.0) {
+    const double a = saw.turning_point(k), b = saw.turning_point(k + 1.0);
+    EXPECT_EQ(saw.velocity(a), saw.velocity(0.5 * (a + b)));
+    EXPECT_EQ(saw.velocity(b), -saw.velocity(a));
+  }
+  // At a quarter period of phase the sawtooth starts at its top.
+  const BaseDrive shifted(DriveShape::Sawtooth, kDyA, kDyF, 0.5 * M_PI, 0.0, 3.0);
+  EXPECT_NEAR(shifted.turning_point(0.0), 3.0, 1e-15);
+  for (const BaseDrive *d : {&saw, &ramp, &sine, &shifted})
+    for (double t : {-1.0, -0.3, 0.0, 0.0625, 0.125, 0.2, 1.0 / 3.0, 7.5, 1e3}) {
+      const double k = d->last_turning_point(t);
+      EXPECT_EQ(k, std::floor(k));
+      EXPECT_LE(d->turning_point(k), t) << t;
+      EXPECT_GT(d->turning_point(k + 1.0), t) << t;
+    }
+  EXPECT_EQ(saw.last_turning_point(saw.turning_point(4.0)), 4.0);
 }

@@ -1,9 +1,9 @@
-// Time-averaged fields on the (r, z) grid (PHYSICS.md section 6): packing
+// Time-averaged fields on the (r, z) grid (docs/physics.rst section 6): packing
 // fraction, mean velocities, second-moment and fluctuation temperatures,
 // number fluxes, block-averaged standard errors and the 1D profiles.
 //
 // Conventions of annulus_fields.h: T_k = (1/2) m <v_k^2> per component (the
-// study's second moment, PHYSICS.md section 6), so a Maxwellian whose Cartesian
+// study's second moment, docs/physics.rst section 6), so a Maxwellian whose Cartesian
 // components have variance s^2 has T_k = m s^2 / 2 in every component
 // (section 7 writes T = m <c_x^2>, twice this). Reduced units: sigma = 1,
 // grain radius a = 1/2, m = 1.

@@ -1,4 +1,4 @@
-// Annulus geometry (PHYSICS.md sections 1 and 6): contact of a sphere with the
+// Annulus geometry (docs/physics.rst sections 1 and 6): contact of a sphere with the
 // inner (convex) and outer (concave) cylinder, the inward normal, the cheap
 // touches() test, an off-centre axis, no inner wall at R_i = 0, and the
 // equal-dissipation line (Eq. 5).

@@ -29,23 +29,27 @@ averaging window, with the same intervals, and report.json must be strict
 JSON (no NaN: a missing value is null), read with a parser that refuses
 NaN and Infinity.
 """
+from __future__ import annotations
+
 import json
 import math
 import os
 import subprocess
 import sys
+from typing import Any, NoReturn
 
 
-def strict_json(path):
+def strict_json(path: str) -> Any:
     """report.json read by a strict parser: NaN, Infinity and -Infinity are
     not JSON (jq and most parsers refuse them)."""
-    def refuse(constant):
+    def refuse(constant: str) -> NoReturn:
         raise ValueError(f"{path}: {constant} is not JSON")
     with open(path) as f:
         return json.loads(f.read(), parse_constant=refuse)
 
 
-def run_tool(tool, env, scene, out, extra, sets):
+def run_tool(tool: str, env: dict[str, str], scene: str, out: str, extra: list[str],
+             sets: list[tuple[str, str]]) -> Any:
     arguments = []
     for key, value in sets:
         arguments += ["--set", f"{key}={value}"]
@@ -58,7 +62,8 @@ def run_tool(tool, env, scene, out, extra, sets):
     return strict_json(os.path.join(out, "report.json"))
 
 
-def check_windows(report, label, t_eq, averaging, intervals, whole):
+def check_windows(report: dict[str, Any], label: str, t_eq: float, averaging: float,
+                  intervals: int, whole: int) -> list[str]:
     """issue 15, item 17: the same window and blocks on both sides."""
     failures = []
     soft, hard = report["power"]["soft"], report["power"]["hard"]
@@ -85,7 +90,7 @@ def check_windows(report, label, t_eq, averaging, intervals, whole):
     return failures
 
 
-def main():
+def main() -> int:
     tool, build, scene, out = sys.argv[1:5]
     extra = sys.argv[5:]    # e.g. --contact-time 2e-3 to see it fail
     env = dict(os.environ, ANNULUS_BUILD_DIR=build)

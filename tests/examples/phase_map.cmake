@@ -4,6 +4,6 @@
 add_test(NAME phase_map_smoke
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_phase_map.py
           ${PROJECT_SOURCE_DIR}/tools/annulus-phase-map ${CMAKE_BINARY_DIR}
-          ${PROJECT_SOURCE_DIR}/tests/edmd/scenes/phase_map_four_layers.yaml
+          ${PROJECT_SOURCE_DIR}/examples/scenes/phase_map_four_layers.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/phase-map-smoke)
 set_tests_properties(phase_map_smoke PROPERTIES TIMEOUT 300)

@@ -36,13 +36,13 @@ writes the final positions with write_dump. Checks:
   fix ave/time files of the package's outputs have their rows, with
   tallies that only grow; the dump has one frame of 661 grains per 0.2 s.
 """
+from __future__ import annotations
+
 import math
 import os
 import re
 import subprocess
 import sys
-from importlib.machinery import SourceFileLoader
-from importlib.util import module_from_spec, spec_from_loader
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
@@ -52,31 +52,24 @@ SIGMA = 0.005
 GRAVITY = 9.81
 MAX_OVERLAP = 0.05          # of sigma: tolerance of the position checks (overlaps in steady vibration < 3%)
 
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import annulus  # noqa: E402  (the field-file reader, docs/python.rst)
 
-def load_tool(name):
-    """A tool of tools/ as a module (annulus-plot's parser, the crosscheck's
-    thermo-table reader)."""
-    loader = SourceFileLoader(name.replace("-", "_"), os.path.join(REPO, "tools", name))
-    module = module_from_spec(spec_from_loader(name.replace("-", "_"), loader))
-    loader.exec_module(module)
-    return module
-
-
-PLOT = load_tool("annulus-plot")
-CROSSCHECK = load_tool("annulus-crosscheck")
+# A thermo row of a LAMMPS log by column name.
+Row = dict[str, float]
 
 
 class Check:
-    def __init__(self):
+    def __init__(self) -> None:
         self.failures = []
 
-    def __call__(self, condition, message):
+    def __call__(self, condition: bool, message: str) -> None:
         print(("ok      " if condition else "FAILED  ") + message, flush=True)
         if not condition:
             self.failures.append(message)
 
 
-def run(command, cwd, log_name):
+def run(command: list[str], cwd: str, log_name: str) -> None:
     with open(os.path.join(cwd, log_name), "w") as log:
         done = subprocess.run(command, cwd=cwd, stdout=log, stderr=subprocess.STDOUT)
     if done.returncode != 0:
@@ -85,7 +78,8 @@ def run(command, cwd, log_name):
         raise RuntimeError(f"{' '.join(command)} failed (exit {done.returncode}):\n{tail}")
 
 
-def run_lammps(build, out, example, input_name, variables):
+def run_lammps(build: str, out: str, example: str, input_name: str,
+               variables: dict[str, object]) -> str:
     """Runs examples/EXAMPLE/INPUT_NAME from OUT with the variables, through a
     wrapper that writes the final positions; returns the log's path."""
     os.makedirs(out, exist_ok=True)
@@ -101,7 +95,7 @@ def run_lammps(build, out, example, input_name, variables):
     return os.path.join(out, "log.lammps")
 
 
-def thermo(log):
+def thermo(log: str) -> list[Row]:
     """All thermo rows of all runs of a LAMMPS log (dicts by column name)."""
     rows, header = [], None
     with open(log) as f:
@@ -119,14 +113,15 @@ def thermo(log):
     return rows
 
 
-def positions(out):
+def positions(out: str) -> list[list[float]]:
     with open(os.path.join(out, "final.positions")) as f:
         lines = f.read().splitlines()
     start = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1
     return [[float(v) for v in l.split()] for l in lines[start:]]
 
 
-def check_inside(check, out, grains, r_inner, r_outer, z_floor, z_ceiling=math.inf):
+def check_inside(check: Check, out: str, grains: int, r_inner: float, r_outer: float,
+                 z_floor: float, z_ceiling: float = math.inf) -> None:
     atoms = positions(out)
     check(len(atoms) == grains, f"{len(atoms)} grains at the end, {grains} expected")
     tolerance = MAX_OVERLAP * SIGMA
@@ -138,8 +133,9 @@ def check_inside(check, out, grains, r_inner, r_outer, z_floor, z_ceiling=math.i
                    f"within {MAX_OVERLAP} sigma): {len(bad)} outside")
 
 
-def check_fields(check, path, nr, nz, r_range, z_range, samples, blocks):
-    ds = PLOT.DataSet(path)
+def check_fields(check: Check, path: str, nr: int, nz: int, r_range: tuple[float, float],
+                 z_range: tuple[float, float], samples: int, blocks: int) -> annulus.DataSet:
+    ds = annulus.read_fields(path)
     grid = ds.bins.meta["grid"]
     check((ds.nr, ds.nz) == (nr, nz), f"{os.path.basename(path)}: grid {ds.nr} x {ds.nz}, "
                                       f"expected {nr} x {nz}")
@@ -154,11 +150,12 @@ def check_fields(check, path, nr, nz, r_range, z_range, samples, blocks):
     return ds
 
 
-def final_potential(out, mass=1.874e-4, gravity=9.81):
+def final_potential(out: str, mass: float = 1.874e-4, gravity: float = 9.81) -> float:
     return mass * gravity * sum(a[3] for a in positions(out))
 
 
-def check_balance(check, first, last, potential_first, potential_last):
+def check_balance(check: Check, first: Row, last: Row, potential_first: float,
+                  potential_last: float) -> None:
     """The tallies' remainder (grain-grain dissipation) between two thermo
     rows is >= 0 (to 1e-3 of the base's work: the elastic energy stored in
     the contacts at either end is not in E_kin + E_pot)."""
@@ -172,7 +169,8 @@ def check_balance(check, first, last, potential_first, potential_last):
           f"{remainder:.4g} J >= 0")
 
 
-def check_overlaps(check, rows, contacts, fall, base_speed, column="v_overlap"):
+def check_overlaps(check: Check, rows: list[Row], contacts: str, fall: float, base_speed: float,
+                   column: str = "v_overlap") -> None:
     """The largest boundary overlap is below that of a grain falling freely
     from the top of the initial cloud (height fall) onto the base rising at
     base_speed: a Hooke contact of duration t_c reaches at most
@@ -185,13 +183,13 @@ def check_overlaps(check, rows, contacts, fall, base_speed, column="v_overlap"):
                            "(free fall from the top of the cloud onto the rising base)")
 
 
-def steady_rows(rows, first_time):
+def steady_rows(rows: list[Row], first_time: float) -> list[Row]:
     return [r for r in rows if r["Time"] >= first_time - 1e-9]
 
 
 # --------------------------------------------------------------------------
 
-def monolayer(check, build, out):
+def monolayer(check: Check, build: str, out: str) -> None:
     settle, duration = 0.1, 0.2
     log = run_lammps(build, out, "monolayer", "in.monolayer",
                      {"settle": settle, "duration": duration})
@@ -210,7 +208,9 @@ def monolayer(check, build, out):
     check_inside(check, out, 661, 0.0175, 0.0725, -1.12e-3)
 
 
-def four_layers(check, build, out, example, input_name, variables, settle, duration, block):
+def four_layers(check: Check, build: str, out: str, example: str, input_name: str,
+                variables: dict[str, object], settle: float, duration: float,
+                block: float) -> tuple[list[Row], annulus.DataSet]:
     variables = dict(variables, settle=settle, duration=duration, block=block,
                      report=block, write=duration)
     log = run_lammps(build, out, example, input_name, variables)
@@ -227,7 +227,7 @@ def four_layers(check, build, out, example, input_name, variables, settle, durat
     return rows, ds
 
 
-def check_walls(check, ds, e_iw, e_ow):
+def check_walls(check: Check, ds: annulus.DataSet, e_iw: float, e_ow: float) -> None:
     walls = ds.bins.meta["walls"]
     equal = 1.0 - (3.5 / 14.5) * (1.0 - e_iw)
     check(abs(walls["e_iw"] - e_iw) < 1e-9 and abs(walls["e_ow"] - e_ow) < 1e-9
@@ -236,7 +236,7 @@ def check_walls(check, ds, e_iw, e_ow):
           f"{walls['e_ow_equal']:.5g}; expected {e_iw:g}, {e_ow:g}, {equal:.5g}")
 
 
-def showcase(check, build, out):
+def showcase(check: Check, build: str, out: str) -> None:
     lammps = os.path.join(out, "lammps")
     rows, ds = four_layers(check, build, lammps, "showcase", "in.showcase",
                            {"e_inner": 0.2, "e_outer": 0.9}, 0.3, 0.3, 0.05)
@@ -244,14 +244,14 @@ def showcase(check, build, out):
     engine = os.path.join(out, "edmd")
     os.makedirs(engine, exist_ok=True)
     run([os.path.join(build, "annulus-edmd"),
-         os.path.join(REPO, "tests", "edmd", "scenes", "showcase_A.yaml"), "-q", "-o", engine,
+         os.path.join(REPO, "examples", "scenes", "showcase_A.yaml"), "-q", "-o", engine,
          "--set", "run.equilibration={periods: 25}", "--set", "run.averaging={periods: 25}",
          "--set", "binning.block=25"], out, "edmd.out")
-    hard = PLOT.DataSet(os.path.join(engine, "fields.txt"))
+    hard = annulus.read_fields(os.path.join(engine, "fields.txt"))
     try:
         ds.same_grid(hard)
         same = True
-    except PLOT.InputError as error:
+    except annulus.InputError as error:
         print(error)
         same = False
     check(same, "the engine's showcase scene writes the grid of the LAMMPS input")
@@ -273,13 +273,13 @@ def showcase(check, build, out):
     check(written == expected, f"the engine's figures {', '.join(expected)} written")
 
 
-def potential_value(file, name):
+def potential_value(file: str, name: str) -> float:
     with open(os.path.join(POTENTIALS, file)) as f:
         found = re.search(rf"^variable\s+{name}\s+equal\s+(\S+)\s*$", f.read(), re.M)
     return float(found.group(1))
 
 
-def inner_wall_material(check, build, out):
+def inner_wall_material(check: Check, build: str, out: str) -> None:
     e_acetal = potential_value("acetal_taped_wall.lmp", "e_wall_acetal_taped")
     e_aluminium = potential_value("aluminium_wall.lmp", "e_wall_aluminium")
     losses = {}
@@ -296,7 +296,7 @@ def inner_wall_material(check, build, out):
                                f"[1.2, 2.2] ((1 - e^2) ratio {expected:.3g})")
 
 
-def granular_workflow(check, build, out):
+def granular_workflow(check: Check, build: str, out: str) -> None:
     # All grains are in by 0.6 s. The pour ends on a multiple of the dump
     # interval (0.2 s) and of the fix ave/time interval (0.1 s): dump frames
     # and the rows of the single-sample averages at its end and after each
@@ -317,7 +317,7 @@ def granular_workflow(check, build, out):
           f"the lid holds: highest centre {highest / SIGMA:.3f} sigma, lid at 6 sigma")
     check_inside(check, out, 661, 0.0175, 0.0725, -1.12e-3, lid)
 
-    def table(name):
+    def table(name: str) -> list[list[float]]:
         with open(os.path.join(out, name)) as f:
             return [[float(v) for v in line.split()] for line in f if not line.startswith("#")]
     tallies, contacts, rolls = table("tallies.txt"), table("contacts.txt"), table("rolls.txt")
@@ -348,7 +348,7 @@ CASES = {"monolayer": monolayer, "showcase": showcase,
          "inner-wall-material": inner_wall_material, "granular-workflow": granular_workflow}
 
 
-def main(argv):
+def main(argv: list[str]) -> int:
     if len(argv) != 3 or argv[0] not in CASES:
         print(f"usage: test_examples.py {{{','.join(CASES)}}} BUILD_DIR OUT_DIR", file=sys.stderr)
         return 2
@@ -357,7 +357,7 @@ def main(argv):
     check = Check()
     try:
         CASES[case](check, os.path.abspath(build), os.path.abspath(out))
-    except (RuntimeError, OSError, PLOT.InputError, KeyError, ValueError) as error:
+    except (RuntimeError, OSError, annulus.InputError, KeyError, ValueError) as error:
         print(f"FAILED  {case}: {error}")
         return 1
     print(f"{case}: {len(check.failures)} failure(s)")

@@ -36,6 +36,8 @@ points at once.
 
     test_phase_map.py TOOL BUILD_DIR SCENE WORK_DIR
 """
+from __future__ import annotations
+
 import json
 import os
 import shutil
@@ -43,6 +45,7 @@ import signal
 import subprocess
 import sys
 import time
+from typing import Any
 
 SHORT = ["--set", "run.equilibration={periods: 50}", "--set", "run.averaging={periods: 150}",
          "--set", "binning.block=50"]
@@ -53,17 +56,25 @@ POINTS = {(0.2, 0.6), (0.2, 1.0), (1.0, 0.6), (1.0, 1.0)}
 EXPECTED = {(0.2, 1.0): ("counterclockwise", "inner_wall", "outer_wall", 1.0),
             (1.0, 0.6): ("clockwise", "outer_wall", "inner_wall", 0.0)}
 
-failures = []
+failures: list[str] = []
+# A point by its (e_iw, e_ow), and its result.json.
+Key = tuple[float, float]
+Result = dict[str, Any]
 
 
-def check(condition, message):
+def check(condition: bool, message: str) -> bool:
     if not condition:
         failures.append(message)
         print("FAIL:", message)
     return condition
 
 
-def results_of(out):
+def close(text: str, value: float) -> bool:
+    """A table's number (text) equals value to 1e-3 (the table's digits)."""
+    return abs(float(text) - value) <= 1e-3 * abs(value) + 1e-12
+
+
+def results_of(out: str) -> dict[Key, tuple[Result, int]]:
     found = {}
     points = os.path.join(out, "points")
     for name in sorted(os.listdir(points)):
@@ -78,7 +89,7 @@ def results_of(out):
     return found
 
 
-def processes_in(directory):
+def processes_in(directory: str) -> list[int]:
     """Processes whose command line names the directory (the sweep's children)."""
     pids = []
     for pid in os.listdir("/proc"):
@@ -93,7 +104,7 @@ def processes_in(directory):
     return pids
 
 
-def read_table(path):
+def read_table(path: str) -> tuple[list[str] | None, list[dict[str, str]], str | None]:
     header, rows, missing = None, [], None
     with open(path) as f:
         for line in f:
@@ -106,15 +117,20 @@ def read_table(path):
     return header, rows, missing
 
 
-def main():
-    tool, build, scene, work = sys.argv[1:5]
-    env = dict(os.environ, ANNULUS_BUILD_DIR=build)
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    out = os.path.join(work, "sweep")
-    command = [tool, scene, "--out", out] + GRID + SHORT
+class Setup:
+    """The tool, its scene and environment, and the sweep's directory and command."""
 
-    # 1. Kill the sweep after its first point.
+    def __init__(self, tool: str, build: str, scene: str, work: str) -> None:
+        self.tool, self.scene, self.work = tool, scene, work
+        self.env = dict(os.environ, ANNULUS_BUILD_DIR=build)
+        self.out = os.path.join(work, "sweep")
+        self.command = [tool, scene, "--out", self.out] + GRID + SHORT
+
+
+def kill_after_first(setup: Setup) -> tuple[dict[Key, tuple[Result, int]], str | None]:
+    """1. Kill the sweep after its first point: the points done, and the
+    point given a torn result.json (None when all were done)."""
+    command, env, out = setup.command, setup.env, setup.out
     sweep = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, text=True)
     first, deadline = None, time.monotonic() + 120
     for line in sweep.stdout:
@@ -142,12 +158,18 @@ def main():
         with open(os.path.join(torn, "result.json"), "w") as f:
             f.write('{"e_iw": %g, "e_ow": %g, "class": "clockwise", "stren' % (e_iw, e_ow))
         break
+    return done_before, torn
 
-    # 2. Resume.
+
+def resume(setup: Setup, done_before: dict[Key, tuple[Result, int]],
+           torn: str | None) -> tuple[dict[Key, tuple[Result, int]], list[dict[str, str]]] | None:
+    """2. Resume: the points done and the table's rows (None when the
+    resumed sweep failed)."""
+    command, env, out = setup.command, setup.env, setup.out
     done = subprocess.run(command, env=env, capture_output=True, text=True, timeout=300)
     print(done.stdout)
     if not check(done.returncode == 0, f"resumed sweep exit {done.returncode}: {done.stderr}"):
-        return 1
+        return None
     check(f"{len(done_before)} done before, {4 - len(done_before)} to run" in done.stdout,
           "the resumed sweep does not report the points done before")
     check(done.stdout.count("(done before, skipped)") == len(done_before),
@@ -166,7 +188,6 @@ def main():
           f"table columns {header}")
     check(missing == "none", f"table '# missing: {missing}'")
     check(len(rows) == 4, f"table has {len(rows)} rows")
-    close = lambda text, value: abs(float(text) - value) <= 1e-3 * abs(value) + 1e-12
     for row in rows:
         key = (float(row["e_iw"]), float(row["e_ow"]))
         r = after.get(key, ({}, 0))[0]
@@ -182,8 +203,11 @@ def main():
     with open(png, "rb") as f:
         check(f.read(8) == b"\x89PNG\r\n\x1a\n" and os.path.getsize(png) > 20000,
               f"{png} is not a PNG of a figure")
+    return after, rows
 
-    # 3. The classes of the two clear points.
+
+def check_classes(after: dict[Key, tuple[Result, int]]) -> None:
+    """3. The classes of the two clear points."""
     for key, (name, carrying, free, order) in EXPECTED.items():
         r = after[key][0]
         down = r[carrying]
@@ -201,12 +225,18 @@ def main():
         check(abs(r["order"] - order) < 0.2, f"e_iw {key[0]:g} e_ow {key[1]:g}: order "
               f"parameter {r['order']:.3g}, expected near {order:g}")
 
-    # A second resume has nothing to run and rewrites the same table.
+
+def check_rerun(setup: Setup) -> None:
+    """A second resume has nothing to run and rewrites the same table."""
+    command, env = setup.command, setup.env
     again = subprocess.run(command, env=env, capture_output=True, text=True, timeout=60)
     check(again.returncode == 0 and "4 done before, 0 to run" in again.stdout,
           f"a complete sweep rerun: exit {again.returncode}, {again.stdout[-300:]}")
 
-    # 4. The reanalysis: no point is run or changed.
+
+def check_reanalysis(setup: Setup, rows: list[dict[str, str]]) -> None:
+    """4. The reanalysis: no point is run or changed."""
+    tool, env, out = setup.tool, setup.env, setup.out
     stamps = {key: stamp for key, (_, stamp) in results_of(out).items()}
     same = subprocess.run([tool, "--reanalyse", "--out", out], env=env, capture_output=True,
                           text=True, timeout=60)
@@ -244,7 +274,11 @@ def main():
           "--reanalyse changed a point's result.json")
     check(not processes_in(out), "--reanalyse left processes behind")
 
-    # 5. Bad options.
+
+def check_bad_options(setup: Setup) -> None:
+    """5. Bad options, and a sweep of other settings into the same directory."""
+    tool, scene, work, env, command = (setup.tool, setup.scene, setup.work, setup.env,
+                                       setup.command)
     bad = [
         (["--grid", "0.2,abc"], "'abc' is not a number"),
         (["--inner=-0.5"], "finite number >= 0"),
@@ -282,6 +316,20 @@ def main():
     check(r.returncode == 1 and "annulus-edmd: error" in r.stderr and
           "1 point(s) failed" in r.stderr, f"an engine error: exit {r.returncode}, {r.stderr!r}")
 
+
+def main() -> int:
+    setup = Setup(*sys.argv[1:5])
+    shutil.rmtree(setup.work, ignore_errors=True)
+    os.makedirs(setup.work)
+    done_before, torn = kill_after_first(setup)
+    resumed = resume(setup, done_before, torn)
+    if resumed is None:
+        return 1
+    after, rows = resumed
+    check_classes(after)
+    check_rerun(setup)
+    check_reanalysis(setup, rows)
+    check_bad_options(setup)
     print("phase map smoke test: " + ("all checks passed" if not failures else
                                       f"{len(failures)} check(s) failed"))
     return 1 if failures else 0

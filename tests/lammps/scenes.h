@@ -20,7 +20,7 @@ struct BedScene {
   double initial_speed = 0.0;    // m/s, rms per velocity component
 };
 
-// Input lines of the monolayer annulus of PHYSICS.md (5 mm beads, R_i = 17.5
+// Input lines of the monolayer annulus of docs/physics.rst (5 mm beads, R_i = 17.5
 // mm, R_o = 72.5 mm, sawtooth A = 1.12 mm at 50 Hz) with `grains` beads
 // placed at random without overlaps, with Maxwellian velocities of the given
 // rms speed, in a layer above the base;

@@ -123,6 +123,10 @@ const std::string kWall = "fix w all annulus/wall granular hooke 1000 0.9 inner 
 const std::string kBaseAndRun = kBase + "run 0\n";
 const std::string kWallAndRun = kWall + "run 0\n";
 
+// Another base, for the styles that need to be told which base to take.
+const std::string kSecondBase =
+    "fix b2 all annulus/base granular hooke 1000 0.9 drive sine 0.001 50\n";
+
 // An integrator that takes point particles.
 const std::string kPointIntegrator = "unfix integrate\nfix integrate all nve\n";
 
@@ -608,6 +612,28 @@ std::vector<BadCase> bad_cases()
        wall_line(kModel + "inner 0.05 outer 0.052") + "run 0\n",
        {W, "narrower than a grain", "0.002"},
        "unfix w\nset atom 1 x 0.075\n" + kWallAndRun},
+
+      // ---- annulus/wall: the base whose impact speed a Hertz wall takes ----
+      {"wall_hertz_with_two_bases",
+       box() + kGoodGrain + kBase + kSecondBase,
+       wall_line("granular hertz 1e6 0.9" + kRadii) + "run 0\n",
+       {W, "2 fixes annulus/base (b, b2)", "'base ID'"},
+       "unfix w\n" + wall_line("granular hertz 1e6 0.9" + kRadii + " base b2") + "run 0\n"},
+      {"wall_base_missing_id",
+       box(),
+       wall_line(kModel + kRadii + " base"),
+       {W, "missing fix ID after 'base'"},
+       kWallAndRun},
+      {"wall_base_no_such_fix",
+       box() + kGoodGrain,
+       wall_line(kModel + kRadii + " base b") + "run 0\n",
+       {W, "base 'b' is not the ID of a fix", "'base ID'"},
+       "unfix w\n" + kWallAndRun},
+      {"wall_base_not_a_base",
+       box() + kGoodGrain,
+       wall_line(kModel + kRadii + " base integrate") + "run 0\n",
+       {W, "base 'integrate' is a fix nve/sphere, not a fix annulus/base"},
+       "unfix w\n" + kWallAndRun},
   };
   return cases;
 }
@@ -829,6 +855,41 @@ std::vector<BadCase> binning_bad_cases()
        ave_line("10 bins file out smooth yes"),
        {"annulus/ave", "smooth"},
        recover_ave},
+      {"bin_z_base_with_two_bases",
+       setup + kBase + kSecondBase,
+       bin_line("wall w z base 0.05 bin 1 1 sigma"),
+       {"annulus/bin", "2 fixes annulus/base (b, b2)", "'base ID'"},
+       bin_line("wall w z base 0.05 bin 1 1 sigma base b2")},
+      {"bin_base_no_such_fix",
+       setup + kBase,
+       bin_line("wall w z base 0.05 bin 1 1 sigma base nobase"),
+       {"annulus/bin", "base 'nobase' is not the ID of a fix"},
+       bin_line("wall w z base 0.05 bin 1 1 sigma base b")},
+      {"bin_base_not_a_base",
+       setup + kBase,
+       bin_line("wall w z base 0.05 bin 1 1 sigma base w"),
+       {"annulus/bin", "base 'w' is a fix annulus/wall, not a fix annulus/base"},
+       bin_line("wall w z base 0.05 bin 1 1 sigma")},
+      {"bin_base_missing_id",
+       setup + kBase,
+       bin_line("wall w z base 0.05 bin 1 1 sigma base"),
+       {"annulus/bin", "missing fix ID after 'base'"},
+       recover_bin},
+      {"ave_two_bases",
+       with_bins + kBase + kSecondBase,
+       "fix a all annulus/ave 10 bins file /dev/null\nrun 0\n",
+       {"annulus/ave", "2 fixes annulus/base (b, b2)", "'base ID'"},
+       "unfix a\nfix a all annulus/ave 10 bins file /dev/null base b\nrun 0\n"},
+      {"ave_base_not_a_base",
+       with_bins + kBase,
+       ave_line("10 bins file /dev/null base integrate") + "run 0\n",
+       {"annulus/ave", "base 'integrate' is a fix nve/sphere, not a fix annulus/base"},
+       "unfix a\n" + recover_ave + "run 0\n"},
+      {"ave_base_missing_id",
+       with_bins,
+       ave_line("10 bins file out base"),
+       {"annulus/ave", "missing fix ID after 'base'"},
+       recover_ave},
       {"ave_unwritable_file",
        with_bins,
        "fix a all annulus/ave 1 bins file /nonexistent-dir/fields.txt\nrun 2\n",
@@ -894,6 +955,19 @@ TEST(GoodInput, EveryKeywordIsAccepted)
       "stiffness/inner 2e6 stiffness/outer 2e6 stiffness/lid 1.5e6 axis 0 0 lid 0.25 "
       "impact_speed 0.5\n";
   EXPECT_EQ(lmp.error_of(base + wall + "run 100\n"), "");
+}
+
+// Two bases need the keyword base only where a style takes one: a Hooke
+// wall takes none, nor a binning with numbers for z.
+TEST(GoodInput, TwoBasesNeedTheBaseKeywordOnlyWhereUsed)
+{
+  Watchdog watchdog("GoodInput.TwoBasesNeedTheBaseKeywordOnlyWhereUsed");
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.error_of(box() + kGoodGrain + kBase + kSecondBase), "");
+  EXPECT_EQ(lmp.error_of(kWall + kBins + "run 10\n"), "");
+  EXPECT_EQ(lmp.error_of("compute bins2 all annulus/bin wall w z base 0.05 bin 1 1 sigma base b\n"
+                         "fix a all annulus/ave 10 bins2 file /dev/null base b2\nrun 10\n"),
+            "");
 }
 
 TEST(GoodInput, NoInnerWallIsAccepted)

@@ -58,7 +58,7 @@ void check_collision(const std::string &contact_file, double expected_contact_ti
   EXPECT_DOUBLE_EQ(lmp.equal("v_contact_time"), expected_contact_time);
   EXPECT_NEAR(dt, expected_contact_time / 20.0, 1e-15);
 
-  // The stated contact time follows from the stiffness by PHYSICS.md section 5.
+  // The stated contact time follows from the stiffness by docs/physics.rst section 5.
   const double gamma_n = annulus::hooke_gamma_n(e, stiffness, mass / 2.0);
   EXPECT_NEAR(annulus::hooke_contact_time(stiffness, mass / 2.0, gamma_n), expected_contact_time,
               1e-9 * expected_contact_time);

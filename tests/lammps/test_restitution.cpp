@@ -1,6 +1,6 @@
 // One grain hitting the base (static and moving), the inner wall (convex) and
 // the outer wall (concave) at normal incidence rebounds with the configured
-// restitution (PHYSICS.md section 7): within 0.5% for Hooke and 1% for Hertz
+// restitution (docs/physics.rst section 7): within 0.5% for Hooke and 1% for Hertz
 // at dt = t_c/100, as the issue requires. No gravity, so that the impact is
 // a pure two-body collision with a known closing speed.
 #include "lammps_session.h"

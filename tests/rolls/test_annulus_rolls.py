@@ -18,6 +18,8 @@ with the engine (2 s of averaging in 20 blocks), then
 
     test_annulus_rolls.py BUILD_DIR SCENE WORK_DIR
 """
+from __future__ import annotations
+
 import json
 import os
 import shutil
@@ -25,11 +27,21 @@ import subprocess
 import sys
 
 
-def run(command):
+class Checks:
+    def __init__(self) -> None:
+        self.failures: list[str] = []
+
+    def __call__(self, ok: bool, what: str) -> None:
+        print(("ok   " if ok else "FAIL ") + what)
+        if not ok:
+            self.failures.append(what)
+
+
+def run(command: list[str]) -> subprocess.CompletedProcess[str]:
     return subprocess.run(command, capture_output=True, text=True)
 
 
-def header(path):
+def header(path: str) -> dict[str, list[str]]:
     values = {}
     with open(path) as f:
         for line in f:
@@ -41,30 +53,9 @@ def header(path):
     return values
 
 
-def main(argv):
-    build, scene, work = argv
-    rolls = os.path.join(build, "annulus-rolls")
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    failures = []
-
-    def check(ok, what):
-        print(("ok   " if ok else "FAIL ") + what)
-        if not ok:
-            failures.append(what)
-
-    point = os.path.join(work, "points", "one")
-    made = run([os.path.join(build, "annulus-edmd"), scene, "-q", "-o", point,
-                "--set", "run.equilibration={periods: 25}", "--set", "run.averaging={periods: 100}",
-                "--set", "binning.block=50", "--set", "output.snapshot=none",
-                "--set", "output.data_file=none"])
-    if made.returncode != 0:
-        print(made.stderr)
-        return 1
-    fields = os.path.join(point, "fields.txt")
+def check_own_analysis(check: Checks, rolls: str, fields: str) -> None:
+    """1. The file's own analysis, as a line and as JSON."""
     head = header(fields)
-
-    # 1. The file's own analysis, as a line and as JSON.
     line = run([rolls, fields])
     check(line.returncode == 0 and f" {head['rolls'][0]} strength " in line.stdout,
           f"the line gives the header's class ({head['rolls'][0]}): {line.stdout.strip()}")
@@ -80,7 +71,9 @@ def main(argv):
         check(r.get(side, {}).get("verdict") == head[f"{side} wall"][0],
               f"{side} wall verdict {r.get(side, {}).get('verdict')} as the header's")
 
-    # 2. A part of the window, a directory.
+
+def check_parts(check: Checks, rolls: str, fields: str, work: str) -> None:
+    """2. A part of the window, a directory."""
     part = run([rolls, "--json", "--blocks", "1:10", fields])
     check(part.returncode == 0 and json.loads(part.stdout)[0]["blocks"] == [1, 10],
           "--blocks 1:10 analyses blocks 1 to 10")
@@ -90,7 +83,9 @@ def main(argv):
     rows = run([rolls, "--rows", "--cells", fields])
     check(rows.returncode == 0 and "inner down-flux" in rows.stdout, "--rows lists the rows")
 
-    # 3. Bad input.
+
+def check_bad_input(check: Checks, rolls: str, fields: str, work: str) -> None:
+    """3. Bad input."""
     old = os.path.join(work, "old.txt")
     with open(fields) as f, open(old, "w") as g:
         g.write(f.read().replace("format 2:", "format 1:", 1))
@@ -127,15 +122,18 @@ def main(argv):
         check(done.returncode == status and message in done.stderr,
               f"{' '.join(os.path.basename(a) for a in args)}: exit {done.returncode}, "
               f"{done.stderr.strip()[:150]}")
-    # 4. A set mixed from two writings: a companion whose samples line is
-    # that of another writing.
+
+
+def check_mixed_set(check: Checks, rolls: str, fields: str, work: str) -> None:
+    """4. A set mixed from two writings: a companion whose samples line is
+    that of another writing."""
     mixed = os.path.join(work, "mixed", "fields.txt")
     os.makedirs(os.path.dirname(mixed))
     for suffix in ("", ".z", ".r", ".rolls", ".blocks"):
         if os.path.exists(fields + suffix):
             shutil.copy(fields + suffix, mixed + suffix)
 
-    def other_writing(path):
+    def other_writing(path: str) -> None:
         with open(path) as f:
             lines = f.read().splitlines(keepends=True)
         at = next(k for k, line in enumerate(lines) if line.startswith("# samples: "))
@@ -159,8 +157,28 @@ def main(argv):
           and "not written together" in done.stderr,
           f"a FILE.z of another writing: exit {done.returncode}, {done.stderr.strip()[-200:]}")
 
-    if failures:
-        print(f"{len(failures)} check(s) failed")
+
+def main(argv: list[str]) -> int:
+    build, scene, work = argv
+    rolls = os.path.join(build, "annulus-rolls")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    check = Checks()
+    point = os.path.join(work, "points", "one")
+    made = run([os.path.join(build, "annulus-edmd"), scene, "-q", "-o", point,
+                "--set", "run.equilibration={periods: 25}", "--set", "run.averaging={periods: 100}",
+                "--set", "binning.block=50", "--set", "output.snapshot=none",
+                "--set", "output.data_file=none"])
+    if made.returncode != 0:
+        print(made.stderr)
+        return 1
+    fields = os.path.join(point, "fields.txt")
+    check_own_analysis(check, rolls, fields)
+    check_parts(check, rolls, fields, work)
+    check_bad_input(check, rolls, fields, work)
+    check_mixed_set(check, rolls, fields, work)
+    if check.failures:
+        print(f"{len(check.failures)} check(s) failed")
         return 1
     print("annulus-rolls: all checks passed")
     return 0

@@ -79,12 +79,12 @@ void write_data_file(const std::string &path, const EngineConfig &config,
   const double density = config.mass / (M_PI * sigma * sigma * sigma / 6.0);
   double lo[3], hi[3];
   if (config.domain == Domain::Annulus) {
-    double top = base_top(config);
+    double top = config.base_top();
     for (const auto &p : particles) top = std::max(top, p.z);
     if (std::isfinite(config.lid_height)) top = std::max(top, config.lid_height);
-    lo[0] = lo[1] = -(config.outer_radius + sigma);
-    hi[0] = hi[1] = config.outer_radius + sigma;
-    lo[2] = base_bottom(config) - sigma;
+    lo[0] = lo[1] = -(config.geometry.outer_radius() + sigma);
+    hi[0] = hi[1] = config.geometry.outer_radius() + sigma;
+    lo[2] = config.base_bottom() - sigma;
     hi[2] = top + kLidMarginSigma * sigma;
   } else {
     for (int k = 0; k < 3; k++) {

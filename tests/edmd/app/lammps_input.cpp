@@ -99,9 +99,9 @@ std::string soft_sphere_input(const Scene &scene, const SoftSphereModel &model,
      << number(c.drive.mean_height()) << " time_origin " << number(-start_time) << impact << "\n";
   in << "fix             walls all annulus/wall granular "
      << normal_model(model, p.stiffness, c.e_outer) << frictionless << " inner "
-     << (c.inner_radius > 0.0 ? number(c.inner_radius) : std::string("none")) << " outer "
-     << number(c.outer_radius);
-  if (c.inner_radius > 0.0) in << " restitution/inner " << number(c.e_inner);
+     << (c.geometry.inner_radius() > 0.0 ? number(c.geometry.inner_radius()) : std::string("none"))
+     << " outer " << number(c.geometry.outer_radius());
+  if (c.geometry.inner_radius() > 0.0) in << " restitution/inner " << number(c.e_inner);
   if (std::isfinite(c.lid_height))
     in << " lid " << number(c.lid_height) << " restitution/lid " << number(c.e_lid);
   in << impact << "\n\n";

@@ -1,7 +1,7 @@
 // The soft-sphere LAMMPS input of a scene: the same grains, boundaries,
 // drive, restitutions and binning as the hard-sphere engine's run, with
 // LAMMPS's pair_style granular between grains and the package's fixes at the
-// boundaries, all with one contact law (PHYSICS.md section 5). Generated
+// boundaries, all with one contact law (docs/physics.rst section 5). Generated
 // from the scene, so that the two sides of a cross-check cannot drift apart.
 #ifndef ANNULUS_EDMD_APP_LAMMPS_INPUT_H
 #define ANNULUS_EDMD_APP_LAMMPS_INPUT_H

@@ -122,12 +122,12 @@ std::vector<ParticleState> place_grains(const Scene &scene)
   const bool annulus = c.domain == Domain::Annulus;
   double lo[3], hi[3];
   // Centres: radii and heights that keep the grain clear of every boundary.
-  const double r_min = c.inner_radius + 0.5 * sigma + gap,
-               r_max = c.outer_radius - 0.5 * sigma - gap;
-  const double highest_base = base_top(c);
+  const double r_min = c.geometry.lowest_centre_radius(0.5 * sigma, gap),
+               r_max = c.geometry.highest_centre_radius(0.5 * sigma, gap);
+  const double highest_base = c.base_top();
   if (annulus) {
-    lo[0] = lo[1] = -c.outer_radius;
-    hi[0] = hi[1] = c.outer_radius;
+    lo[0] = lo[1] = -c.geometry.outer_radius();
+    hi[0] = hi[1] = c.geometry.outer_radius();
     lo[2] = highest_base + scene.initial.height_from;
     hi[2] = highest_base + scene.initial.height_to;
   } else {

@@ -612,7 +612,7 @@ namespace {
         return std::make_unique<Engine>(scene.engine, restart.state);
       }
       if (scene.initial.data_file.empty()) {
-        const double top = base_top(scene.engine) + scene.initial.height_to;
+        const double top = scene.engine.base_top() + scene.initial.height_to;
         check_memory(scene, scene.grains, top, "");
       }
       const std::vector<ParticleState> initial = initial_state(scene);
@@ -639,8 +639,8 @@ namespace {
                 " m mass " + format_number(c.mass) + " kg gravity " + format_number(c.gravity) +
                 " m/s^2 seed " + std::to_string(scene.seed));
     if (c.domain == Domain::Annulus) {
-      log.comment("annulus R_i " + format_number(c.inner_radius) + " m R_o " +
-                  format_number(c.outer_radius) + " m lid " +
+      log.comment("annulus R_i " + format_number(c.geometry.inner_radius()) + " m R_o " +
+                  format_number(c.geometry.outer_radius()) + " m lid " +
                   (std::isfinite(c.lid_height) ? format_number(c.lid_height) + " m" : "none"));
       log.comment(std::string("drive ") + drive_shape_name(c.drive.shape()) + " amplitude " +
                   format_number(c.drive.amplitude()) + " m frequency " +
@@ -702,7 +702,10 @@ std::vector<ParticleState> initial_state(const Scene &scene)
         throw InputError(path + ": the data file's box length " +
                          format_number(data.box_hi[k] - data.box_lo[k]) +
                          " differs from the scene's domain.box " + format_number(c.box[k]));
-      for (auto &p : data.particles) (&p.x)[k] -= data.box_lo[k];
+      for (auto &p : data.particles) {
+        double *coordinates[3] = {&p.x, &p.y, &p.z};
+        *coordinates[k] -= data.box_lo[k];
+      }
     }
   return data.particles;
 }

@@ -420,16 +420,6 @@ std::string format_number(double x)
   return s.str();
 }
 
-double base_top(const EngineConfig &config)
-{
-  return config.drive.mean_height() + (config.flat_base ? 0.0 : config.drive.amplitude());
-}
-
-double base_bottom(const EngineConfig &config)
-{
-  return config.drive.mean_height() - (config.flat_base ? 0.0 : config.drive.amplitude());
-}
-
 double Scene::grain_volume() const
 {
   return M_PI * std::pow(engine.diameter, 3) / 6.0;
@@ -487,12 +477,12 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   if (type == "annulus") {
     c.domain = Domain::Annulus;
     domain.allow_only({"type", "inner_radius", "outer_radius", "lid"});
-    c.inner_radius = domain.non_negative("inner_radius", Kind::Length, 0.0);
-    c.outer_radius = domain.positive("outer_radius", Kind::Length);
+    const double inner_radius = domain.non_negative("inner_radius", Kind::Length, 0.0);
+    c.geometry = AnnulusGeometry(inner_radius, domain.positive("outer_radius", Kind::Length));
     scene.origins["domain.outer_radius"] = domain.origin("outer_radius", "");
-    if (c.outer_radius <= c.inner_radius + c.diameter)
+    if (c.geometry.outer_radius() <= c.geometry.inner_radius() + c.diameter)
       domain.fail("outer_radius", "must exceed inner_radius + sigma = " +
-                                      format_number(c.inner_radius + c.diameter) + " m");
+                                      format_number(c.geometry.inner_radius() + c.diameter) + " m");
   } else if (type == "box") {
     c.domain = Domain::PeriodicBox;
     domain.allow_only({"type", "box"});
@@ -515,7 +505,7 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   }
   const bool annulus = c.domain == Domain::Annulus;
 
-  c.gravity = top.non_negative("gravity", Kind::Plain, annulus ? 9.81 : 0.0);
+  c.gravity = top.non_negative("gravity", Kind::Plain, annulus ? reference::kGravity : 0.0);
   if (!annulus && c.gravity != 0.0) top.fail("gravity", "must be 0 in a periodic box");
   scales.gravity = c.gravity;
 
@@ -533,7 +523,7 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     c.flat_base = drive.boolean("flat_base", false);
     if (amplitude > 0.0) scales.period = c.drive.period();
   }
-  const double highest_base = base_top(c);
+  const double highest_base = c.base_top();
 
   if (annulus && domain.has("lid") && !is_none(domain.node("lid"))) {
     c.lid_height = domain.number("lid", Kind::Length);
@@ -595,9 +585,9 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
     grains.fail_missing("count");
   }
   if (init.data_file.empty()) {
+    const double ri = c.geometry.inner_radius(), ro = c.geometry.outer_radius();
     const double space =
-        annulus ? M_PI * (c.outer_radius * c.outer_radius - c.inner_radius * c.inner_radius) *
-                      (init.height_to - init.height_from + c.diameter)
+        annulus ? M_PI * (ro * ro - ri * ri) * (init.height_to - init.height_from + c.diameter)
                 : box_volume;
     const double eta = scene.grains * scene.grain_volume() / space;
     if (eta > kMaxPlacementPackingFraction) {
@@ -708,15 +698,15 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   b.sectors = static_cast<int>(binning.integer("sectors", 1, 100000, 1));
   b.block = static_cast<int>(binning.integer("block", 1, INT32_MAX, b.block));
   b.min_weight = binning.non_negative("min_weight", Kind::Plain, b.min_weight);
-  std::tie(b.band_lo, b.band_hi) =
-      binning.range("band", Kind::Length, {z_lo + 2.5 * c.diameter, z_lo + 5.0 * c.diameter});
+  const HeightBand band = default_temperature_band(z_lo, c.diameter);
+  std::tie(b.band_lo, b.band_hi) = binning.range("band", Kind::Length, {band.lo, band.hi});
   b.reduced = binning.boolean("reduced", b.reduced);
   if (b.reduced && c.gravity <= 0.0) binning.fail("reduced", "needs gravity > 0");
   // The bin counts (issue 15, item 11: a huge ratio overflowed the int
   // count, and --check passed the scene).
   const EngineConfig &ce = scene.engine;
   try {
-    bin_count(ce.inner_radius, ce.outer_radius, b.dr * ce.diameter);
+    bin_count(ce.geometry.inner_radius(), ce.geometry.outer_radius(), b.dr * ce.diameter);
   } catch (const std::invalid_argument &e) {
     binning.fail("dr", std::string("(in sigma) gives no usable radial bins: ") + e.what());
   }
@@ -756,8 +746,8 @@ GridSpec field_grid(const Scene &scene)
   const EngineConfig &c = scene.engine;
   const BinningSettings &b = scene.binning;
   GridSpec spec;
-  spec.r_lo = c.inner_radius;
-  spec.r_hi = c.outer_radius;
+  spec.r_lo = c.geometry.inner_radius();
+  spec.r_hi = c.geometry.outer_radius();
   spec.z_lo = c.drive.mean_height();
   spec.z_hi = b.z_hi;
   // Whole bins: the widths are rounded so that the bins tile the ranges, by
@@ -787,15 +777,8 @@ FieldFileSettings field_file_settings(const Scene &scene)
   s.criterion = scene.criterion;
   s.window_start = scene.run.equilibration;
   s.block_duration = b.block * scene.run.sample_interval;
-  // Eq. (5) is reported only with an inner wall, as fix annulus/ave does.
-  if (c.inner_radius > 0.0) {
-    s.inner_restitution = c.e_inner;
-    s.outer_restitution = c.e_outer;
-  }
-  s.inner_radius = c.inner_radius;
-  s.outer_radius = c.outer_radius;
-  // As fix annulus/ave: the rows the base sweeps do not enter the classifier.
-  if (c.domain == Domain::Annulus) s.roll_z_min = base_top(c) + c.diameter;
+  set_walls(s, c.geometry, c.e_inner, c.e_outer);
+  if (c.domain == Domain::Annulus) s.roll_z_min = roll_rows_bottom(c.base_top(), c.diameter);
   return s;
 }
 

@@ -112,11 +112,6 @@ struct Scene {
 // x with up to 10 significant digits, as the messages and the log write numbers.
 std::string format_number(double x);
 
-// The highest and the lowest base height over a drive period (a flat base
-// stays at its mean height).
-double base_top(const EngineConfig &config);
-double base_bottom(const EngineConfig &config);
-
 // v_ref, the speed scale of the engine's guards (docs/annulus_edmd.rst):
 // the larger of sqrt(g sigma) and the drive's peak speed in the annulus,
 // else sqrt(3) initial.velocity_sd; 0 when the scene has none (then the

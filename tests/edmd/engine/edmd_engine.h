@@ -1,11 +1,13 @@
 // The reference event-driven engine for smooth inelastic hard spheres in the
-// vibrated annulus (PHYSICS.md sections 3, 4 and 7): the interface shared by
+// vibrated annulus (docs/physics.rst sections 3, 4 and 7): the interface shared by
 // the engine (tests/edmd/engine) and its front end (tests/edmd/app).
 // Units are those of the caller (SI in scene files); gravity is along -z.
 #ifndef ANNULUS_EDMD_ENGINE_H
 #define ANNULUS_EDMD_ENGINE_H
 
 #include "annulus_drive.h"
+#include "annulus_geometry.h"
+#include "annulus_study.h"
 
 #include <cstdint>
 #include <limits>
@@ -18,25 +20,29 @@
 namespace annulus::edmd {
 
 enum class Domain {
-  Annulus,       // coaxial walls about the z axis through (0, 0), driven base, optional lid
+  Annulus,       // coaxial walls about a vertical axis, driven base, optional lid
   PeriodicBox    // bulk tests: periodic box [0, L)^3, no walls, no base
 };
 
 struct EngineConfig {
   Domain domain = Domain::Annulus;
-  double diameter = 0.005;    // sigma (monodisperse)
-  double mass = 1.874e-4;
-  double gravity = 9.81;    // along -z; must be 0 in a periodic box
+  double diameter = reference::kDiameter;    // sigma (monodisperse)
+  double mass = reference::kMass;
+  double gravity = reference::kGravity;    // along -z; must be 0 in a periodic box
 
-  // Annulus
-  double inner_radius = 0.0175;    // 0: no inner wall
-  double outer_radius = 0.0725;
+  // Annulus. The walls (inner radius 0: no inner wall); the engine needs
+  // their axis on the z axis (x0 = y0 = 0) and refuses another.
+  AnnulusGeometry geometry{reference::kInnerRadius, reference::kOuterRadius};
   BaseDrive drive;    // base height z_b(t); amplitude 0 = static base
   double lid_height = std::numeric_limits<double>::infinity();    // infinite: no lid
-  // Idealised base of zero amplitude (PHYSICS.md 7, "zero amplitude sawtooth"):
+  // Idealised base of zero amplitude (docs/physics.rst section 7, "zero amplitude sawtooth"):
   // the base stays at drive.mean_height() but an impact at time t sees the
   // base velocity drive.velocity(t) (e.g. the constant speed of a ramp).
   bool flat_base = false;
+  // The highest and the lowest base heights: the drive's stroke, or its mean
+  // height for a flat base.
+  double base_top() const { return flat_base ? drive.mean_height() : drive.top(); }
+  double base_bottom() const { return flat_base ? drive.mean_height() : drive.bottom(); }
 
   // Periodic box edge lengths
   double box[3] = {1.0, 1.0, 1.0};

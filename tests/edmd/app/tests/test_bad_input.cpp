@@ -336,7 +336,7 @@ namespace {
 
   TEST_F(BadStateTest, AGrainOutsideTheAnnulusIsRejected)
   {
-    grains[3].x = scene.engine.outer_radius;
+    grains[3].x = scene.engine.geometry.outer_radius();
     grains[3].y = 0.0;
     const ProgramResult r = run_with_data(data_text());
     EXPECT_EQ(r.status, 1);

@@ -42,8 +42,8 @@ namespace {
       ASSERT_NEAR(back.densities[i] * s.grain_volume(), s.engine.mass, 1e-15 * s.engine.mass);
     }
     // The box encloses the annulus and the base's whole stroke.
-    EXPECT_LE(back.box_lo[0], -s.engine.outer_radius);
-    EXPECT_GE(back.box_hi[1], s.engine.outer_radius);
+    EXPECT_LE(back.box_lo[0], -s.engine.geometry.outer_radius());
+    EXPECT_GE(back.box_hi[1], s.engine.geometry.outer_radius());
     EXPECT_LE(back.box_lo[2], -s.engine.drive.amplitude());
   }
 

@@ -46,11 +46,11 @@ namespace {
     ASSERT_EQ(g.size(), 2644u);
     const EngineConfig &c = s.engine;
     EXPECT_GE(min_distance(g, c), c.diameter);
-    const double top = c.drive.amplitude();
+    const double top = c.drive.top();
     for (const auto &p : g) {
       const double r = std::hypot(p.x, p.y);
-      ASSERT_GE(r, c.inner_radius + 0.5 * c.diameter);
-      ASSERT_LE(r, c.outer_radius - 0.5 * c.diameter);
+      ASSERT_GE(r, c.geometry.inner_radius() + 0.5 * c.diameter);
+      ASSERT_LE(r, c.geometry.outer_radius() - 0.5 * c.diameter);
       ASSERT_GE(p.z, top + s.initial.height_from);
       ASSERT_LE(p.z, top + s.initial.height_to);
       ASSERT_EQ(p.t_local, 0.0);
@@ -65,7 +65,7 @@ namespace {
     const Scene s = load_scene(scene_file("showcase_B.yaml"));
     const auto g = place_grains(s);
     const double middle =
-        s.engine.drive.amplitude() + 0.5 * (s.initial.height_from + s.initial.height_to);
+        s.engine.drive.top() + 0.5 * (s.initial.height_from + s.initial.height_to);
     const double lower = std::count_if(g.begin(), g.end(), [&](auto &p) { return p.z < middle; });
     EXPECT_NEAR(lower / g.size(), 0.5, 4.0 * 0.5 / std::sqrt(g.size()));
   }

@@ -1,4 +1,4 @@
-// The scene files of PHYSICS.md section 2 and the mapping of scene keys
+// The scene files of docs/physics.rst section 2 and the mapping of scene keys
 // (SI values, sigma units, drive periods, overrides) to the EngineConfig and
 // the run, binning and field-file settings.
 #include "scene.h"
@@ -20,8 +20,8 @@ namespace {
     EXPECT_DOUBLE_EQ(c.diameter, kSigma);
     EXPECT_DOUBLE_EQ(c.mass, kMass);
     EXPECT_DOUBLE_EQ(c.gravity, 9.81);
-    EXPECT_DOUBLE_EQ(c.inner_radius, 0.0175);
-    EXPECT_DOUBLE_EQ(c.outer_radius, 0.0725);
+    EXPECT_DOUBLE_EQ(c.geometry.inner_radius(), 0.0175);
+    EXPECT_DOUBLE_EQ(c.geometry.outer_radius(), 0.0725);
     EXPECT_TRUE(std::isinf(c.lid_height));
     EXPECT_EQ(c.drive.shape(), DriveShape::Sawtooth);
     EXPECT_DOUBLE_EQ(c.drive.amplitude(), 1.12e-3);
@@ -52,8 +52,8 @@ namespace {
       SCOPED_TRACE(file);
       const Scene s = load_scene(scene_file(file));
       EXPECT_EQ(s.grains, 2644u);
-      EXPECT_DOUBLE_EQ(s.engine.inner_radius, 3.5 * kSigma);
-      EXPECT_DOUBLE_EQ(s.engine.outer_radius, 14.5 * kSigma);
+      EXPECT_DOUBLE_EQ(s.engine.geometry.inner_radius(), 3.5 * kSigma);
+      EXPECT_DOUBLE_EQ(s.engine.geometry.outer_radius(), 14.5 * kSigma);
       EXPECT_DOUBLE_EQ(s.engine.drive.amplitude(), 0.302 * kSigma);
       EXPECT_DOUBLE_EQ(s.engine.e_inner, 0.2);
       EXPECT_DOUBLE_EQ(s.engine.e_outer, e_outer);
@@ -88,7 +88,7 @@ namespace {
                           parse_override("domain.lid={sigma: 30}"),
                           parse_override("drive.shape=sine"), parse_override("drive.phase=1.5"),
                           parse_override("tc=2e-6"), parse_override("binning.band=[0.01, 0.02]")});
-    EXPECT_DOUBLE_EQ(s.engine.inner_radius, 4.0 * kSigma);
+    EXPECT_DOUBLE_EQ(s.engine.geometry.inner_radius(), 4.0 * kSigma);
     EXPECT_DOUBLE_EQ(s.engine.lid_height, 30.0 * kSigma);
     EXPECT_EQ(s.engine.drive.shape(), DriveShape::Sine);
     EXPECT_DOUBLE_EQ(s.engine.drive.phase(), 1.5);

@@ -176,7 +176,7 @@ namespace {
 
   TEST_F(BadInitialState, AGrainInsideTheInnerWallIsNamed)
   {
-    grains[9].x = 0.5 * scene.engine.inner_radius;
+    grains[9].x = 0.5 * scene.engine.geometry.inner_radius();
     grains[9].y = 0.0;
     expect_rejected(run_from_data(), "particle 9: at (");
     EXPECT_TRUE(contains(run_from_data().err, "overlaps or lies inside the inner wall"));

@@ -14,7 +14,7 @@ namespace annulus::edmd::testing {
 constexpr double kSigma = 0.005, kMass = 1.874e-4, kGravity = 9.81;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The reference annulus (PHYSICS.md section 2) with A_0* = 0.302.
+// The reference annulus (docs/physics.rst section 2) with A_0* = 0.302.
 inline EngineConfig reference_annulus(double e_inner, double e_outer)
 {
   return annulus::edmd::reference_annulus(0.302 * kSigma, e_inner, e_outer);
@@ -35,8 +35,9 @@ inline double min_gap(const EngineConfig &c, const std::vector<ParticleState> &s
     }
     if (c.domain == Domain::Annulus) {
       const double r = std::hypot(s[i].x, s[i].y);
-      gap = std::min(gap, (c.outer_radius - r) / sigma - 0.5);
-      if (c.inner_radius > 0.0) gap = std::min(gap, (r - c.inner_radius) / sigma - 0.5);
+      gap = std::min(gap, (c.geometry.outer_radius() - r) / sigma - 0.5);
+      if (c.geometry.inner_radius() > 0.0)
+        gap = std::min(gap, (r - c.geometry.inner_radius()) / sigma - 0.5);
       const double base = c.flat_base ? c.drive.mean_height() : c.drive.position(t);
       gap = std::min(gap, (s[i].z - base) / sigma - 0.5);
       if (std::isfinite(c.lid_height)) gap = std::min(gap, (c.lid_height - s[i].z) / sigma - 0.5);

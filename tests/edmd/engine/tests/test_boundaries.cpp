@@ -85,14 +85,14 @@ namespace {
       const ParticleState p = engine.state_now()[0];
       EXPECT_NEAR((p.vx * s + p.vy * s) / v, e, 1e-13 * e);
       EXPECT_NEAR(std::fabs(p.vx * s - p.vy * s), 0.0, 1e-15);
-      EXPECT_NEAR(std::hypot(p.x, p.y), c.inner_radius + 0.5 * kSigma, 1e-15);
+      EXPECT_NEAR(std::hypot(p.x, p.y), c.geometry.inner_radius() + 0.5 * kSigma, 1e-15);
     }
     {
       Engine engine(c, {grain(0.0, r0, 2 * kSigma, 0.0, v, 0.0)});
       run_to_first(engine, [](const Tallies &t) { return t.outer_collisions; });
       const ParticleState p = engine.state_now()[0];
       EXPECT_NEAR(-p.vy / v, e, 1e-13 * e);
-      EXPECT_NEAR(p.y, c.outer_radius - 0.5 * kSigma, 1e-15);
+      EXPECT_NEAR(p.y, c.geometry.outer_radius() - 0.5 * kSigma, 1e-15);
     }
     {
       Engine engine(c, {grain(r0, 0.0, 2 * kSigma, 0.0, 0.0, v)});
@@ -116,7 +116,7 @@ namespace {
     for (int k = 1; k <= 10; ++k) {
       engine.run_until(0.002 * k, 200000);
       const ParticleState p = engine.state_now()[0];
-      ASSERT_LE(std::hypot(p.x, p.y), c.outer_radius - 0.5 * kSigma + 1e-12 * kSigma)
+      ASSERT_LE(std::hypot(p.x, p.y), c.geometry.outer_radius() - 0.5 * kSigma + 1e-12 * kSigma)
           << "t = " << engine.time();
     }
     EXPECT_GT(engine.tallies().outer_collisions, 100u);
@@ -208,7 +208,8 @@ namespace {
     c.mass = -1.0;
     expect_rejected(c, one, "mass");
     c = reference_annulus(0.9, 0.9);
-    c.outer_radius = c.inner_radius + 0.9 * kSigma;
+    c.geometry =
+        AnnulusGeometry(c.geometry.inner_radius(), c.geometry.inner_radius() + 0.9 * kSigma);
     expect_rejected(c, one, "outer_radius");
     c = reference_annulus(0.9, -0.1);
     expect_rejected(c, one, "e_outer = -0.1");

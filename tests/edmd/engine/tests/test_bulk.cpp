@@ -1,4 +1,4 @@
-// Hard spheres in a periodic box against kinetic theory (PHYSICS.md 7).
+// Hard spheres in a periodic box against kinetic theory (docs/physics.rst section 7).
 #include "engine_test_support.h"
 
 #include <gtest/gtest.h>

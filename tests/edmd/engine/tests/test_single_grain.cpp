@@ -1,4 +1,4 @@
-// A single ball on a vibrating base (PHYSICS.md section 7).
+// A single ball on a vibrating base (docs/physics.rst section 7).
 #include "engine_test_support.h"
 
 #include <gtest/gtest.h>

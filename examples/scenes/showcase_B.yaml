@@ -1,6 +1,6 @@
-# Showcase B of PHYSICS.md section 2: four random-loose-packed layers (2644
+# Showcase B of docs/physics.rst section 2: four random-loose-packed layers (2644
 # grains) with an inner wall of restitution 0.2 and an outer wall of 0.2.
-# Run:  annulus-edmd tests/edmd/scenes/showcase_B.yaml -o run/showcase_B
+# Run:  annulus-edmd examples/scenes/showcase_B.yaml -o run/showcase_B
 # Keys, units and defaults: docs/annulus_edmd.rst.
 description: showcase B, four layers, e_iw 0.2, e_ow 0.2
 

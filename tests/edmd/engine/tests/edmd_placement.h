@@ -12,7 +12,7 @@
 
 namespace annulus::edmd {
 
-// The reference annulus of PHYSICS.md section 2 (5 mm grains of 1.874e-4 kg,
+// The reference annulus of docs/physics.rst section 2 (5 mm grains of 1.874e-4 kg,
 // g = 9.81, R_i = 3.5 sigma, R_o = 14.5 sigma, symmetric sawtooth at 50 Hz,
 // e = e_b = 0.91, the engine's default TC) with the given drive amplitude
 // and wall restitutions.

@@ -10,15 +10,15 @@ namespace annulus::edmd {
 
 EngineConfig reference_annulus(double amplitude, double e_inner, double e_outer)
 {
-  constexpr double sigma = 0.005;
+  constexpr double sigma = reference::kDiameter;
   EngineConfig c;
   c.diameter = sigma;
-  c.mass = 1.874e-4;
-  c.gravity = 9.81;
-  c.inner_radius = 3.5 * sigma;
-  c.outer_radius = 14.5 * sigma;
-  c.drive = BaseDrive(DriveShape::Sawtooth, amplitude, 50.0);
-  c.e_grain = c.e_base = 0.91;
+  c.mass = reference::kMass;
+  c.gravity = reference::kGravity;
+  c.geometry = AnnulusGeometry(reference::kInnerRadiusDiameters * sigma,
+                               reference::kOuterRadiusDiameters * sigma);
+  c.drive = BaseDrive(DriveShape::Sawtooth, amplitude, reference::kFrequency);
+  c.e_grain = c.e_base = reference::kGrainRestitution;
   c.e_inner = e_inner;
   c.e_outer = e_outer;
   c.tc = -1.0;    // the engine's default
@@ -90,10 +90,9 @@ std::vector<ParticleState> lattice_in_annulus(const EngineConfig &config, std::s
 {
   const double sigma = config.diameter;
   const double spacing = 1.05 * sigma;
-  const double r_min = config.inner_radius > 0.0 ? config.inner_radius + 0.5 * spacing : 0.0;
-  const double r_max = config.outer_radius - 0.5 * spacing;
-  const double z_first =
-      config.drive.mean_height() + std::fabs(config.drive.amplitude()) + 0.5 * spacing;
+  const double r_min = config.geometry.lowest_centre_radius(0.5 * spacing);
+  const double r_max = config.geometry.highest_centre_radius(0.5 * spacing);
+  const double z_first = config.drive.top() + 0.5 * spacing;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, speed);
@@ -107,7 +106,7 @@ std::vector<ParticleState> lattice_in_annulus(const EngineConfig &config, std::s
     std::vector<ParticleState> sites;
     for (int i = -half; i <= half; ++i)
       for (int j = -half; j <= half; ++j) {
-        ParticleState p;
+        ParticleState p{};
         p.x = i * spacing + ox;
         p.y = j * spacing + oy;
         p.z = z;

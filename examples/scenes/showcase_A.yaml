@@ -1,8 +1,8 @@
-# Showcase C of PHYSICS.md section 2: four random-loose-packed layers (2644
-# grains) with an inner wall of restitution 0.2 and an outer wall of 0.6.
-# Run:  annulus-edmd tests/edmd/scenes/showcase_C.yaml -o run/showcase_C
+# Showcase A of docs/physics.rst section 2: four random-loose-packed layers (2644
+# grains) with an inner wall of restitution 0.2 and an outer wall of 0.9.
+# Run:  annulus-edmd examples/scenes/showcase_A.yaml -o run/showcase_A
 # Keys, units and defaults: docs/annulus_edmd.rst.
-description: showcase C, four layers, e_iw 0.2, e_ow 0.6
+description: showcase A, four layers, e_iw 0.2, e_ow 0.9
 
 grains:
   diameter: 0.005          # m
@@ -25,7 +25,7 @@ restitution:
   grain: 0.91
   base: 0.91
   inner: 0.2
-  outer: 0.6
+  outer: 0.9
 
 tc: default
 seed: 1

@@ -1,11 +1,11 @@
 # Monolayer of glass beads in the vibrated annulus: the experiment comparison
-# of PHYSICS.md section 2 (661 beads of 5 mm, one random-loose-packed layer,
+# of docs/physics.rst section 2 (661 beads of 5 mm, one random-loose-packed layer,
 # walls of 17.5 and 72.5 mm, symmetric sawtooth of 1.12 mm at 50 Hz).
-# Run:  annulus-edmd tests/edmd/scenes/monolayer.yaml -o run/monolayer
+# Run:  annulus-edmd examples/scenes/monolayer.yaml -o run/monolayer
 # The experiment itself: a sinusoid of 1.24 mm and an inner wall of 0.62,
 #   --set drive.shape=sine --set drive.amplitude=1.24e-3 --set restitution.inner=0.62
 # Keys, units and defaults: docs/annulus_edmd.rst.
-description: monolayer (experiment comparison), PHYSICS.md section 2
+description: monolayer (experiment comparison), docs/physics.rst section 2
 
 grains:
   diameter: 0.005          # m

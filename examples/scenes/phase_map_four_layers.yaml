@@ -1,4 +1,4 @@
-# Template of the four-layer phase map of PHYSICS.md section 2: 2644 grains,
+# Template of the four-layer phase map of docs/physics.rst section 2: 2644 grains,
 # A_0* = 0.302 at 50 Hz; the wall restitutions are swept (about 0.2 to 1.0;
 # values above 1 are accepted), one run per point, e.g.
 #   for ei in 0.2 0.4 0.6 0.8 1.0; do for eo in 0.2 0.4 0.6 0.8 1.0; do
