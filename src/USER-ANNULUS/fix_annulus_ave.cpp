@@ -83,15 +83,41 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
                arg[5]);
   path = arg[6];
 
-  int samples_per_block = 10;
+  const Keywords given = parse_keywords(narg, arg);
+  settle_units();
+  configure_analysis(given);
+
+  // FILE is checked now, not after the run: every file of its set (only
+  // the first processor writes them).
+  const std::string problem =
+      on_first_rank(comm->me == 0 ? annulus::field_files_problem(path, modes()) : "");
+  if (!problem.empty())
+    error->all(FLERR, 6, "Fix annulus/ave: cannot write file '{}': {}", path, problem);
+  // The fallbacks of a writing that fails, fixed now (named after the fix
+  // ID, in the working directory and the system's temporary directory).
+  destinations = annulus::field_file_destinations(path, "annulus-ave-" + std::string(id) + ".txt");
+
+  vector_flag = 1;
+  size_vector = NUM_OUTPUTS;
+  global_freq = nevery;
+  extvector = 0;
+}
+
+/* ----------------------------------------------------------------------
+   the optional keywords after 'file FILE'
+------------------------------------------------------------------------- */
+
+FixAnnulusAve::Keywords FixAnnulusAve::parse_keywords(int narg, char **arg)
+{
+  Keywords given;
   settings.min_weight = 10.0;
-  bool wall_band_given = false;
   annulus::RollCriterion &criterion = settings.criterion;
   int iarg = 7;
   while (iarg < narg) {
     const std::string word = arg[iarg];
     if (word == "block") {
-      samples_per_block = static_cast<int>(whole_number(lmp, narg, arg, iarg + 1, "block", 1));
+      given.samples_per_block =
+          static_cast<int>(whole_number(lmp, narg, arg, iarg + 1, "block", 1));
       iarg += 2;
     } else if (word == "write") {
       write_every = whole_number(lmp, narg, arg, iarg + 1, "write", 1);
@@ -118,7 +144,7 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
       // A keyword of the roll criterion, checked by the core as it is read:
       // the keywords before were valid, so an error is this one's.
       criterion.*key->field = number(lmp, narg, arg, iarg + 1, word.c_str());
-      if (key->field == &annulus::RollCriterion::wall_band) wall_band_given = true;
+      if (key->field == &annulus::RollCriterion::wall_band) given.wall_band = true;
       const std::string invalid = annulus::criterion_error(criterion);
       if (!invalid.empty()) error->all(FLERR, iarg + 1, "Fix annulus/ave: {}", invalid);
       iarg += 2;
@@ -141,21 +167,36 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, iarg, "Fix annulus/ave: unknown keyword '{}'", word);
     }
   }
-  if (settings.reduced && !gravity_given) {
-    if (strcmp(update->unit_style, "si") == 0)
-      settings.gravity = annulus::reference::kGravity;
-    else if (strcmp(update->unit_style, "cgs") == 0)
-      settings.gravity = annulus::reference::kGravityCgs;
-    else
-      error->all(FLERR, "Fix annulus/ave: reduced units need 'gravity g' with units {}",
-                 update->unit_style);
-  }
+  return given;
+}
 
+/* ----------------------------------------------------------------------
+   gravity of the reduced units: given, or g in SI or cgs units
+------------------------------------------------------------------------- */
+
+void FixAnnulusAve::settle_units()
+{
+  if (!settings.reduced || gravity_given) return;
+  if (strcmp(update->unit_style, "si") == 0)
+    settings.gravity = annulus::reference::kGravity;
+  else if (strcmp(update->unit_style, "cgs") == 0)
+    settings.gravity = annulus::reference::kGravityCgs;
+  else
+    error->all(FLERR, "Fix annulus/ave: reduced units need 'gravity g' with units {}",
+               update->unit_style);
+}
+
+/* ----------------------------------------------------------------------
+   the analysis settings from the compute's grid; the accumulator
+------------------------------------------------------------------------- */
+
+void FixAnnulusAve::configure_analysis(const Keywords &given)
+{
   const annulus::CylindricalGrid &grid = bins->get_grid();
   settings.source = "LAMMPS fix annulus/ave";
   settings.diameter = bins->grain_diameter();
   settings.overlap_weighting = bins->overlap_weighting();
-  settings.samples_per_block = samples_per_block;
+  settings.samples_per_block = given.samples_per_block;
   if (!band_given) {
     // The study's band: 2.5 to 5 grain diameters above the bottom of the grid.
     const annulus::HeightBand band =
@@ -168,30 +209,15 @@ FixAnnulusAve::FixAnnulusAve(LAMMPS *lmp, int narg, char **arg) :
   const std::string unsuitable =
       annulus::criterion_error(settings.criterion, grid, settings.diameter);
   if (!unsuitable.empty()) {
-    if (wall_band_given)
+    if (given.wall_band)
       error->all(FLERR, "Fix annulus/ave: {} of compute {}", unsuitable, compute_id);
     if (comm->me == 0)
       error->warning(FLERR, "Fix annulus/ave: no roll analysis: the default {} of compute {}",
                      unsuitable, compute_id);
   }
   accumulator = std::make_unique<annulus::FieldAccumulator>(grid, settings.overlap_weighting,
-                                                            samples_per_block);
+                                                            given.samples_per_block);
   if (grid.ntheta() > 1) sector_counts.assign(grid.ntheta(), 0.0);
-
-  // FILE is checked now, not after the run: every file of its set (only
-  // the first processor writes them).
-  const std::string problem =
-      on_first_rank(comm->me == 0 ? annulus::field_files_problem(path, modes()) : "");
-  if (!problem.empty())
-    error->all(FLERR, 6, "Fix annulus/ave: cannot write file '{}': {}", path, problem);
-  // The fallbacks of a writing that fails, fixed now (named after the fix
-  // ID, in the working directory and the system's temporary directory).
-  destinations = annulus::field_file_destinations(path, "annulus-ave-" + std::string(id) + ".txt");
-
-  vector_flag = 1;
-  size_vector = NUM_OUTPUTS;
-  global_freq = nevery;
-  extvector = 0;
 }
 
 /* ---------------------------------------------------------------------- */

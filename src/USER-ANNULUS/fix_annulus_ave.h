@@ -50,6 +50,13 @@ class FixAnnulusAve : public Fix {
   annulus::FieldAnalysis analysis;
   long analysed_samples;    // samples the cached analysis covers, -1 for none
 
+  struct Keywords {
+    int samples_per_block = 10;
+    bool wall_band = false;    // given explicitly: a band that does not fit is an error
+  };
+  Keywords parse_keywords(int narg, char **arg);
+  void settle_units();
+  void configure_analysis(const Keywords &given);
   void sample();
   double current_time() const;
   const annulus::FieldAnalysis &current_analysis();
