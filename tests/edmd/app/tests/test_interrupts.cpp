@@ -65,25 +65,30 @@ namespace {
     return args;
   }
 
+  // The settings of the two restart-window tests: samples every 2 ms in
+  // blocks of 10 after 0.1 s of equilibration.
+  std::vector<std::string> restart_window_settings()
+  {
+    return {"-q",
+            "--set",
+            "run.equilibration=0.1",
+            "--set",
+            "run.sample_interval=0.002",
+            "--set",
+            "binning.block=10",
+            "--set",
+            "output.log_interval=0.03"};
+  }
+
   // Issue 15, item 6: the field averages went with a restart (a restarted
   // run averaged the samples after the restart only). Now 0 -> 2T equals
   // 0 -> T continued to 2T in every final file, field files included.
   TEST(Run, RestartContinuesTheAveragingWindow)
   {
     const auto dir = scratch_dir();
-    const std::vector<std::string> common = {"-q",
-                                             "--set",
-                                             "run.equilibration=0.1",
-                                             "--set",
-                                             "run.sample_interval=0.002",
-                                             "--set",
-                                             "binning.block=10",
-                                             "--set",
-                                             "output.log_interval=0.03"};
+    const std::vector<std::string> common = restart_window_settings();
     auto with = [&](std::vector<std::string> args) {
-      args.insert(args.begin(), scene_file("monolayer.yaml"));
-      args.insert(args.end(), common.begin(), common.end());
-      return run(args);
+      return run_on("monolayer.yaml", std::move(args), common);
     };
     ProgramResult r = with({"-o", dir + "/whole", "--set", "run.averaging=0.2"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -106,19 +111,9 @@ namespace {
   TEST(Run, RestartUnderOtherBinningStartsANewWindow)
   {
     const auto dir = scratch_dir();
-    const std::vector<std::string> common = {"-q",
-                                             "--set",
-                                             "run.equilibration=0.1",
-                                             "--set",
-                                             "run.sample_interval=0.002",
-                                             "--set",
-                                             "binning.block=10",
-                                             "--set",
-                                             "output.log_interval=0.03"};
+    const std::vector<std::string> common = restart_window_settings();
     auto with = [&](std::vector<std::string> args) {
-      args.insert(args.begin(), scene_file("monolayer.yaml"));
-      args.insert(args.end(), common.begin(), common.end());
-      return run(args);
+      return run_on("monolayer.yaml", std::move(args), common);
     };
     ProgramResult r = with({"-o", dir + "/first", "--set", "run.averaging=0.05"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -157,9 +152,7 @@ namespace {
                                              "--set",
                                              "output.log_interval=0.05"};
     auto with = [&](std::vector<std::string> args) {
-      args.insert(args.begin(), scene_file("monolayer.yaml"));
-      args.insert(args.end(), common.begin(), common.end());
-      return run(args);
+      return run_on("monolayer.yaml", std::move(args), common);
     };
     ProgramResult r = with({"-o", dir + "/whole"});
     ASSERT_EQ(r.status, 0) << r.err;

@@ -106,9 +106,7 @@ namespace {
                                              "--set",
                                              "output.log_interval=0.03"};
     auto with = [&](std::vector<std::string> args) {
-      args.insert(args.begin(), scene_file("monolayer.yaml"));
-      args.insert(args.end(), common.begin(), common.end());
-      return run(args);
+      return run_on("monolayer.yaml", std::move(args), common);
     };
     ProgramResult r = with({"-o", dir + "/whole", "--set", "run.averaging=0.2"});
     ASSERT_EQ(r.status, 0) << r.err;

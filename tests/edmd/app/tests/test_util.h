@@ -15,6 +15,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <thread>
+#include <utility>
 #include <unistd.h>
 #include <vector>
 
@@ -72,6 +73,16 @@ inline ProgramResult run(const std::vector<std::string> &args)
   std::ostringstream out, err;
   const int status = run_program(static_cast<int>(argv.size()), argv.data(), out, err);
   return {status, out.str(), err.str()};
+}
+
+// The program on scene_file(scene) with `args`, then the settings `common`
+// that the runs of one test share.
+inline ProgramResult run_on(const std::string &scene, std::vector<std::string> args,
+                            const std::vector<std::string> &common)
+{
+  args.insert(args.begin(), scene_file(scene));
+  args.insert(args.end(), common.begin(), common.end());
+  return run(args);
 }
 
 // The program as a process of its own (to be killed): stdout to out_path
