@@ -39,9 +39,12 @@ endif()
 include(cmake/AnnulusLammps.cmake)
 
 # --- the package ------------------------------------------------------------------
+include(GNUInstallDirs)
 add_subdirectory(src/USER-ANNULUS)
-# tools/annulus-rolls: the roll analysis of written field files.
+# annulus-rolls (tools/rolls): the roll analysis of written field files,
+# installed beside annulus-edmd.
 add_subdirectory(tools/rolls)
+install(TARGETS annulus-rolls RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # annulus-edmd, the reference event-driven hard-sphere engine (kept under
 # tests/edmd, where its physics tests are), built with or without the tests.
 add_subdirectory(tests/edmd)
@@ -49,7 +52,6 @@ add_subdirectory(tests/edmd)
 # A launcher of the LAMMPS executable that auto-loads the plugin, for the
 # build tree and, installed beside annulus-edmd, for the installed plugin
 # (found from the launcher's own directory, wherever the prefix).
-include(GNUInstallDirs)
 set(annulus_plugin_dir "${CMAKE_BINARY_DIR}/plugin")
 configure_file(tools/lmp-annulus.in "${CMAKE_BINARY_DIR}/lmp-annulus" @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE

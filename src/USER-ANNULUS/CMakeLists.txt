@@ -24,6 +24,7 @@ add_library(annulusplugin MODULE
   annulus_plugin.cpp
   compute_annulus_bin.cpp
   fix_annulus_ave.cpp
+  fix_annulus_ave_files.cpp
   fix_annulus_boundary.cpp
   fix_annulus_boundary_contact.cpp
   fix_annulus_boundary_restart.cpp

@@ -2,6 +2,8 @@
    USER-ANNULUS: fix annulus/ave, time averages of the fields of a compute
    annulus/bin with block-averaging errors, the stream function and the roll
    classification, written to text files and given as a global vector.
+   Implemented in fix_annulus_ave.cpp (keywords, sampling, the vector) and
+   fix_annulus_ave_files.cpp (the field files and their fallbacks).
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -58,9 +60,11 @@ class FixAnnulusAve : public Fix {
   void settle_units();
   void configure_analysis(const Keywords &given);
   void sample();
-  double current_time() const;
   const annulus::FieldAnalysis &current_analysis();
   bool modes() const { return !sector_counts.empty(); }
+  // fix_annulus_ave_files.cpp: the field files and their fallbacks.
+  void settle_destinations();
+  void recheck_destination();
   std::string on_first_rank(const std::string &text) const;
   void write_files(const std::string &current_unwritable = "");
 };

@@ -269,13 +269,6 @@ void FixAnnulusBoundary::warn_of_later_force_fixes()
 
 /* ---------------------------------------------------------------------- */
 
-double FixAnnulusBoundary::simulation_time() const
-{
-  return update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixAnnulusBoundary::setup(int vflag)
 {
   for (auto &s : surfaces) {

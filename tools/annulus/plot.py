@@ -891,40 +891,32 @@ def draw_single(ds: DataSet, args: argparse.Namespace, wanted: set[str], forms: 
                 target: Namer, written: list[str]) -> None:
     """The single-file figures wanted, with a note for each that a missing
     companion file rules out."""
-    def run(function: Callable[..., None], *extra: Any) -> None:
-        function(ds, target, written, args.dpi, *extra)
+    def draw(name: str, function: Callable[..., None], *extra: Any,
+             missing: str | None = None) -> None:
+        """Figure `name`, if wanted: drawn, or with `missing` (what rules
+        it out) a note instead."""
+        if name not in wanted:
+            return
+        if missing is None:
+            function(ds, target, written, args.dpi, *extra)
+        else:
+            print(f"{PROG}: note: {missing}", file=sys.stderr)
 
-    def note(text: str) -> None:
-        print(f"{PROG}: note: {text}", file=sys.stderr)
+    def absent(suffix: str, companion: object, figure: str) -> str | None:
+        """The note for a companion file FILE.suffix not read (None: read)."""
+        return f"{args.file}.{suffix} not found, no {figure}" if companion is None else None
 
-    if "eta-z" in wanted:
-        if ds.z_profile is not None:
-            run(figure_eta_z)
-        else:
-            note(f"{args.file}.z not found, no eta(z) figure")
-    if "maps" in wanted:
-        run(figure_maps, forms, args.style)
-    if "band" in wanted:
-        if ds.r_profile is not None:
-            run(figure_band, forms)
-        else:
-            note(f"{args.file}.r not found, no band profiles")
-    if "flow" in wanted:
-        run(figure_flow, args.vectors)
-    if "walls" in wanted:
-        if ds.z_profile is not None:
-            run(figure_walls)
-        else:
-            note(f"{args.file}.z not found, no walls figure")
-    if "rolls" in wanted:
-        if ds.roll_series is None:
-            note(f"{args.file}.rolls not found, no roll series figure")
-        elif ds.roll_series.rows == 0:
-            note(f"{args.file}.rolls has no complete block, no roll series figure")
-        else:
-            run(figure_rolls)
-    if "modes" in wanted and ds.modes is not None:
-        run(figure_modes)
+    draw("eta-z", figure_eta_z, missing=absent("z", ds.z_profile, "eta(z) figure"))
+    draw("maps", figure_maps, forms, args.style)
+    draw("band", figure_band, forms, missing=absent("r", ds.r_profile, "band profiles"))
+    draw("flow", figure_flow, args.vectors)
+    draw("walls", figure_walls, missing=absent("z", ds.z_profile, "walls figure"))
+    rolls_missing = absent("rolls", ds.roll_series, "roll series figure")
+    if ds.roll_series is not None and ds.roll_series.rows == 0:
+        rolls_missing = f"{args.file}.rolls has no complete block, no roll series figure"
+    draw("rolls", figure_rolls, missing=rolls_missing)
+    if ds.modes is not None:
+        draw("modes", figure_modes)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -425,26 +425,337 @@ double Scene::grain_volume() const
   return M_PI * std::pow(engine.diameter, 3) / 6.0;
 }
 
+namespace {
+
+  // The steps of load_scene, in the order the scene is read (the first
+  // problem found is the one reported).
+
+  // The scene file's mapping, with the --set options applied.
+  YAML::Node read_scene_file(const std::string &path, const std::vector<Override> &overrides)
+  {
+    if (!std::filesystem::is_regular_file(path))
+      throw InputError(path + ": cannot open the scene file (no such file)");
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(path);
+    } catch (const YAML::ParserException &e) {
+      throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                       ": YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception &e) {
+      throw InputError(path + ": cannot read the scene file: " + e.msg);
+    }
+    if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    refuse_duplicate_keys(root, "", [&](const YAML::Node &key) {
+      return path + ":" + std::to_string(key.Mark().line + 1);
+    });
+    if (root.IsMap())
+      for (const auto &o : overrides) apply_override(root, o);
+    return root;
+  }
+
+  // The grains' diameter (the unit of lengths in sigma) and mass.
+  void read_grain_properties(const Section &grains, Scene &scene, Scales &scales)
+  {
+    EngineConfig &c = scene.engine;
+    c.diameter = grains.positive("diameter");
+    scales.sigma = c.diameter;
+    if (grains.has("mass") && grains.has("density"))
+      grains.fail("density", "cannot be given with grains.mass: give one of them");
+    if (!grains.has("mass") && !grains.has("density"))
+      grains.fail_missing("mass", "or grains.density");
+    c.mass = grains.has("mass") ? grains.positive("mass")
+                                : grains.positive("density") * scene.grain_volume();
+    scene.origins["grains.diameter"] = grains.origin("diameter", "");
+    if (grains.has("mass"))
+      scene.origins["grains.mass"] = grains.origin("mass", "");
+    else
+      scene.origins["grains.density"] = grains.origin("density", "");
+  }
+
+  // An annulus or a periodic box.
+  void read_domain(const Section &domain, const Source &source, const Scales &scales, Scene &scene)
+  {
+    EngineConfig &c = scene.engine;
+    const std::string type = domain.word("type", "annulus");
+    if (type == "annulus") {
+      c.domain = Domain::Annulus;
+      domain.allow_only({"type", "inner_radius", "outer_radius", "lid"});
+      const double inner_radius = domain.non_negative("inner_radius", Kind::Length, 0.0);
+      c.geometry = AnnulusGeometry(inner_radius, domain.positive("outer_radius", Kind::Length));
+      scene.origins["domain.outer_radius"] = domain.origin("outer_radius", "");
+      if (c.geometry.outer_radius() <= c.geometry.inner_radius() + c.diameter)
+        domain.fail("outer_radius", "must exceed inner_radius + sigma = " +
+                                        format_number(c.geometry.inner_radius() + c.diameter) +
+                                        " m");
+    } else if (type == "box") {
+      c.domain = Domain::PeriodicBox;
+      domain.allow_only({"type", "box"});
+      if (!domain.has("box")) domain.fail_missing("box", "the periodic box lengths [Lx, Ly, Lz]");
+      const YAML::Node box = domain.node("box");
+      scene.origins["domain.box"] = domain.origin("box", "");
+      if (!box.IsSequence() || box.size() != 3) domain.fail("box", "must be a list [Lx, Ly, Lz]");
+      YAML::Node lengths;
+      lengths["x"] = box[0];
+      lengths["y"] = box[1];
+      lengths["z"] = box[2];
+      const Section edges(source, scales, lengths, domain.key_path("box"));
+      for (int k = 0; k < 3; k++) {
+        const char *axis = k == 0 ? "x" : k == 1 ? "y" : "z";
+        c.box[k] = edges.number(axis, Kind::Length);
+        if (c.box[k] < 2.0 * c.diameter) domain.fail("box", "lengths must be at least 2 sigma");
+      }
+    } else {
+      domain.fail("type", "must be annulus or box");
+    }
+  }
+
+  // The base's motion; its period is the unit of the times given in periods.
+  void read_drive(const Section &drive, EngineConfig &c, Scales &scales)
+  {
+    drive.allow_only({"shape", "amplitude", "frequency", "phase", "flat_base"});
+    DriveShape shape = DriveShape::Sawtooth;
+    if (!parse_drive_shape(drive.word("shape", "sawtooth"), shape))
+      drive.fail("shape", "must be sawtooth, ramp or sine");
+    const double amplitude = drive.number("amplitude", Kind::Length);
+    if (amplitude < 0.0) drive.fail("amplitude", "must be >= 0");
+    const double frequency = drive.positive("frequency");
+    c.drive = BaseDrive(shape, amplitude, frequency, drive.number("phase", Kind::Plain, 0.0));
+    c.flat_base = drive.boolean("flat_base", false);
+    if (amplitude > 0.0) scales.period = c.drive.period();
+  }
+
+  // A data file, or random placement in a height range with a velocity spread.
+  void read_initial_state(const Section &initial, const std::string &scene_dir, Scene &scene)
+  {
+    const EngineConfig &c = scene.engine;
+    const bool annulus = c.domain == Domain::Annulus;
+    const double highest_base = c.base_top();
+    initial.allow_only({"data_file", "height", "velocity_sd"});
+    InitialSettings &init = scene.initial;
+    if (initial.has("data_file")) {
+      for (const char *key : {"height", "velocity_sd"})
+        if (initial.has(key)) initial.fail_forbidden(key, "with initial.data_file");
+      init.data_file = resolve(scene_dir, initial.word("data_file", ""));
+      scene.origins["initial.data_file"] = {initial.origin("data_file", "").where,
+                                            "'" + init.data_file + "'"};
+      if (!std::filesystem::is_regular_file(init.data_file))
+        initial.fail("data_file", "names no readable file (" + init.data_file + ")");
+    } else {
+      if (!initial.has("velocity_sd")) initial.fail_missing("velocity_sd", "or initial.data_file");
+      init.velocity_sd = initial.non_negative("velocity_sd", Kind::Speed, 0.0);
+      if (annulus) {
+        std::tie(init.height_from, init.height_to) =
+            initial.range("height", Kind::Length, {0.5 * c.diameter, 20.0 * c.diameter});
+        if (init.height_from < 0.5 * c.diameter)
+          initial.fail("height", "must start at least sigma/2 above the highest base position");
+        if (c.lid_height < highest_base + init.height_to + 0.5 * c.diameter)
+          initial.fail("height", "must end at least sigma/2 below the lid");
+      } else if (initial.has("height")) {
+        initial.fail_forbidden("height", "in a periodic box (grains fill the box)");
+      }
+    }
+  }
+
+  // The number of grains: a count, a packing fraction of the box, or those
+  // of the initial data file; not too many to place at random.
+  void read_grain_count(const Section &grains, Scene &scene)
+  {
+    const EngineConfig &c = scene.engine;
+    const bool annulus = c.domain == Domain::Annulus;
+    const InitialSettings &init = scene.initial;
+    const double box_volume = c.box[0] * c.box[1] * c.box[2];
+    if (grains.has("packing_fraction")) {
+      if (annulus) grains.fail_forbidden("packing_fraction", "in the annulus; give grains.count");
+      if (grains.has("count")) grains.fail("count", "and grains.packing_fraction: give only one");
+      const double eta = grains.positive("packing_fraction");
+      scene.origins["grains.packing_fraction"] = grains.origin("packing_fraction", "");
+      scene.grains =
+          static_cast<std::size_t>(std::llround(eta * box_volume / scene.grain_volume()));
+      if (scene.grains == 0) grains.fail("packing_fraction", "gives no grain in the box");
+    } else if (grains.has("count")) {
+      scene.grains = static_cast<std::size_t>(grains.integer("count", 1, 100000000, 0));
+      scene.origins["grains.count"] = grains.origin("count", "");
+    } else if (init.data_file.empty()) {
+      grains.fail_missing("count");
+    }
+    if (init.data_file.empty()) {
+      const double ri = c.geometry.inner_radius(), ro = c.geometry.outer_radius();
+      const double space =
+          annulus ? M_PI * (ro * ro - ri * ri) * (init.height_to - init.height_from + c.diameter)
+                  : box_volume;
+      const double eta = scene.grains * scene.grain_volume() / space;
+      if (eta > kMaxPlacementPackingFraction) {
+        const char *key = grains.has("count") ? "count" : "packing_fraction";
+        grains.fail(key, "is too many to place at random: packing fraction " + format_number(eta) +
+                             " of the placement volume exceeds " +
+                             format_number(kMaxPlacementPackingFraction) +
+                             (annulus ? "; raise initial.height" : ""));
+      }
+    }
+  }
+
+  // The run's length, not beyond what the event times' round-off allows.
+  void read_run_times(const Section &run, Scene &scene)
+  {
+    const EngineConfig &c = scene.engine;
+    const bool annulus = c.domain == Domain::Annulus;
+    run.allow_only({"equilibration", "averaging", "sample_interval", "max_events"});
+    RunSettings &r = scene.run;
+    r.equilibration = run.non_negative("equilibration", Kind::Time, 0.0);
+    r.averaging = run.non_negative("averaging", Kind::Time, 0.0);
+    if (r.end_time() <= 0.0) run.fail("averaging", "and run.equilibration must not both be 0");
+    scene.origins["run.equilibration"] = run.origin("equilibration", "0");
+    scene.origins["run.averaging"] = run.origin("averaging", "0");
+    if (scene_speed_scale(scene) > 0.0) {
+      const bool own = annulus && std::max(c.gravity, c.drive.peak_speed()) > 0.0;
+      const std::string problem =
+          end_time_problem(scene, scene_speed_scale(scene),
+                           own ? "the larger of sqrt(g sigma) and the drive's peak speed"
+                               : "sqrt(3) initial.velocity_sd");
+      if (!problem.empty()) throw InputError(problem);
+    }
+    r.max_events = static_cast<std::uint64_t>(run.integer("max_events", 0, INT64_MAX, 0));
+  }
+
+  // The output files (each key's origin kept for the messages) and their
+  // intervals, bounded.
+  void read_outputs(const Section &output, Scene &scene)
+  {
+    const bool annulus = scene.engine.domain == Domain::Annulus;
+    const RunSettings &r = scene.run;
+    output.allow_only({"directory", "fields", "log", "snapshot", "snapshot_interval", "data_file",
+                       "equilibrated_data_file", "log_interval"});
+    OutputSettings &o = scene.output;
+    o.directory = output.word("directory", ".");
+    const KeyOrigin directory = output.origin("directory", "'.'");
+    // The origin of a file name: its key, else output.directory when that was
+    // given (it makes the path), else the scene; the path as resolved.
+    auto file_key = [&](const char *key, const std::string &fallback) {
+      const std::string file = output_path(output, key, fallback, o.directory);
+      KeyOrigin where = output.origin(key, "");
+      if (!output.has(key) && output.has("directory")) where.where = directory.where;
+      where.got = "'" + file + "'" + (output.has(key) ? "" : ", the default");
+      scene.origins[std::string("output.") + key] = where;
+      return file;
+    };
+    o.fields = file_key("fields", annulus ? "fields.txt" : "");
+    if (!annulus && !o.fields.empty()) output.fail_forbidden("fields", "in a periodic box");
+    o.log = file_key("log", "log.edmd");
+    o.snapshot = file_key("snapshot", "final.snapshot");
+    o.data_file = file_key("data_file", "final.data");
+    o.equilibrated_data_file = file_key("equilibrated_data_file", "");
+    o.log_interval = output.positive("log_interval", Kind::Time, o.log_interval);
+    scene.origins["output.log_interval"] = output.origin("log_interval", "0.1");
+    // Unbounded outputs are refused (issue 15, item 7): a log row costs a line
+    // and a state check, so rows at every event would fill a disk.
+    const double log_rows = r.end_time() / o.log_interval;
+    if (!(log_rows <= kMaxLogRows))
+      output.fail("log_interval", "gives " + format_number(log_rows) +
+                                      " log rows up to t = " + format_number(r.end_time()) +
+                                      " s, more than " + format_number(kMaxLogRows));
+    if (output.has("snapshot_interval") && !is_none(output.node("snapshot_interval"))) {
+      o.snapshot_interval = output.positive("snapshot_interval", Kind::Time);
+      scene.origins["output.snapshot_interval"] = output.origin("snapshot_interval", "none");
+      if (o.snapshot.empty())
+        output.fail("snapshot_interval", "needs output.snapshot, the file the snapshots replace");
+      const double snapshots = r.end_time() / o.snapshot_interval;
+      if (!(snapshots <= kMaxSnapshots))
+        output.fail("snapshot_interval", "gives " + format_number(snapshots) +
+                                             " snapshots up to t = " + format_number(r.end_time()) +
+                                             " s, more than " + format_number(kMaxSnapshots));
+    }
+  }
+
+  // The sampling interval of the fields, over run.averaging.
+  void read_sampling(const Section &run, Scene &scene)
+  {
+    RunSettings &r = scene.run;
+    if (r.averaging > 0.0) {
+      if (!run.has("sample_interval")) run.fail_missing("sample_interval", "to sample the fields");
+      r.sample_interval = run.positive("sample_interval", Kind::Time);
+      if (r.sample_interval > r.averaging)
+        run.fail("sample_interval", "must not exceed run.averaging");
+      // The sample count is a whole number computed from this ratio.
+      const double samples = r.averaging / r.sample_interval;
+      if (!(samples <= kMaxSamples))
+        run.fail("sample_interval", "gives " + format_number(samples) +
+                                        " samples over run.averaging, more than " +
+                                        format_number(kMaxSamples));
+      scene.origins["run.sample_interval"] = run.origin("sample_interval", "");
+    }
+  }
+
+  // The binning of the fields; the grid it gives.
+  GridSpec read_binning(const Section &binning, Scene &scene)
+  {
+    const EngineConfig &c = scene.engine;
+    if (binning.has("significance"))
+      binning.fail("significance", "is now a key of the rolls section (rolls.significance)");
+    binning.allow_only(
+        {"dr", "dz", "z_hi", "weighting", "sectors", "block", "min_weight", "band", "reduced"});
+    BinningSettings &b = scene.binning;
+    b.dr = binning.positive("dr", Kind::Plain, b.dr);
+    b.dz = binning.positive("dz", Kind::Plain, b.dz);
+    b.z_hi = binning.number("z_hi", Kind::Length, 20.0 * c.diameter);
+    const double z_lo = c.drive.mean_height();
+    if (b.z_hi <= z_lo) binning.fail("z_hi", "must be above the base's mean height");
+    const std::string weighting = binning.word("weighting", "centre");
+    if (weighting != "centre" && weighting != "center" && weighting != "overlap")
+      binning.fail("weighting", "must be centre, center or overlap");
+    b.overlap_weighting = weighting == "overlap";
+    b.sectors = static_cast<int>(binning.integer("sectors", 1, 100000, 1));
+    b.block = static_cast<int>(binning.integer("block", 1, INT32_MAX, b.block));
+    b.min_weight = binning.non_negative("min_weight", Kind::Plain, b.min_weight);
+    const HeightBand band = default_temperature_band(z_lo, c.diameter);
+    std::tie(b.band_lo, b.band_hi) = binning.range("band", Kind::Length, {band.lo, band.hi});
+    b.reduced = binning.boolean("reduced", b.reduced);
+    if (b.reduced && c.gravity <= 0.0) binning.fail("reduced", "needs gravity > 0");
+    // The bin counts (issue 15, item 11: a huge ratio overflowed the int
+    // count, and --check passed the scene).
+    try {
+      bin_count(c.geometry.inner_radius(), c.geometry.outer_radius(), b.dr * c.diameter);
+    } catch (const std::invalid_argument &e) {
+      binning.fail("dr", std::string("(in sigma) gives no usable radial bins: ") + e.what());
+    }
+    try {
+      bin_count(z_lo, b.z_hi, b.dz * c.diameter);
+    } catch (const std::invalid_argument &e) {
+      binning.fail("dz", std::string("(in sigma) gives no usable height bins: ") + e.what());
+    }
+    const GridSpec spec = field_grid(scene);
+    if (static_cast<double>(spec.nr) * spec.nz > static_cast<double>(kMaxBins))
+      binning.fail("dr", "and binning.dz give " + std::to_string(spec.nr) + " x " +
+                             std::to_string(spec.nz) + " bins, too many");
+    return spec;
+  }
+
+  // The roll criterion: each key a field of RollCriterion, checked by the
+  // core (whose message names the key and its value) as it is read, so that
+  // an error is the key's just read.
+  void read_roll_criterion(const Section &rolls, const GridSpec &spec, Scene &scene)
+  {
+    RollCriterion &criterion = scene.criterion;
+    std::vector<const char *> names;
+    for (const CriterionKey &key : kCriterionKeys) names.push_back(key.name);
+    rolls.allow_only(names);
+    for (const CriterionKey &key : kCriterionKeys) {
+      criterion.*key.field = rolls.number(key.name, Kind::Plain, criterion.*key.field);
+      const std::string invalid = criterion_error(criterion);
+      if (!invalid.empty()) rolls.fail_with(key.name, invalid);
+    }
+    // Wall bands that do not fit the grid: an error when asked for, else no
+    // roll analysis (the field files say why).
+    const std::string unsuitable =
+        criterion_error(criterion, CylindricalGrid(spec), scene.engine.diameter);
+    if (!unsuitable.empty() && rolls.has("wall_band")) rolls.fail_with("wall_band", unsuitable);
+  }
+
+}    // namespace
+
 Scene load_scene(const std::string &path, const std::vector<Override> &overrides)
 {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError(path + ": cannot open the scene file (no such file)");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException &e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
-                     ": YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception &e) {
-    throw InputError(path + ": cannot read the scene file: " + e.msg);
-  }
-  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  refuse_duplicate_keys(root, "", [&](const YAML::Node &key) {
-    return path + ":" + std::to_string(key.Mark().line + 1);
-  });
+  YAML::Node root = read_scene_file(path, overrides);
   const Source source{path, overrides};
-  if (root.IsMap())
-    for (const auto &o : overrides) apply_override(root, o);
 
   Scene scene;
   scene.path = path;
@@ -458,73 +769,19 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   // Grains first: sigma is the unit of the lengths given in diameters.
   const Section grains = top.section("grains");
   grains.allow_only({"diameter", "mass", "density", "count", "packing_fraction"});
-  c.diameter = grains.positive("diameter");
-  scales.sigma = c.diameter;
-  if (grains.has("mass") && grains.has("density"))
-    grains.fail("density", "cannot be given with grains.mass: give one of them");
-  if (!grains.has("mass") && !grains.has("density"))
-    grains.fail_missing("mass", "or grains.density");
-  c.mass = grains.has("mass") ? grains.positive("mass")
-                              : grains.positive("density") * scene.grain_volume();
-  scene.origins["grains.diameter"] = grains.origin("diameter", "");
-  if (grains.has("mass"))
-    scene.origins["grains.mass"] = grains.origin("mass", "");
-  else
-    scene.origins["grains.density"] = grains.origin("density", "");
-
+  read_grain_properties(grains, scene, scales);
   const Section domain = top.section("domain");
-  const std::string type = domain.word("type", "annulus");
-  if (type == "annulus") {
-    c.domain = Domain::Annulus;
-    domain.allow_only({"type", "inner_radius", "outer_radius", "lid"});
-    const double inner_radius = domain.non_negative("inner_radius", Kind::Length, 0.0);
-    c.geometry = AnnulusGeometry(inner_radius, domain.positive("outer_radius", Kind::Length));
-    scene.origins["domain.outer_radius"] = domain.origin("outer_radius", "");
-    if (c.geometry.outer_radius() <= c.geometry.inner_radius() + c.diameter)
-      domain.fail("outer_radius", "must exceed inner_radius + sigma = " +
-                                      format_number(c.geometry.inner_radius() + c.diameter) + " m");
-  } else if (type == "box") {
-    c.domain = Domain::PeriodicBox;
-    domain.allow_only({"type", "box"});
-    if (!domain.has("box")) domain.fail_missing("box", "the periodic box lengths [Lx, Ly, Lz]");
-    const YAML::Node box = domain.node("box");
-    scene.origins["domain.box"] = domain.origin("box", "");
-    if (!box.IsSequence() || box.size() != 3) domain.fail("box", "must be a list [Lx, Ly, Lz]");
-    YAML::Node lengths;
-    lengths["x"] = box[0];
-    lengths["y"] = box[1];
-    lengths["z"] = box[2];
-    const Section edges(source, scales, lengths, domain.key_path("box"));
-    for (int k = 0; k < 3; k++) {
-      const char *axis = k == 0 ? "x" : k == 1 ? "y" : "z";
-      c.box[k] = edges.number(axis, Kind::Length);
-      if (c.box[k] < 2.0 * c.diameter) domain.fail("box", "lengths must be at least 2 sigma");
-    }
-  } else {
-    domain.fail("type", "must be annulus or box");
-  }
+  read_domain(domain, source, scales, scene);
   const bool annulus = c.domain == Domain::Annulus;
 
   c.gravity = top.non_negative("gravity", Kind::Plain, annulus ? reference::kGravity : 0.0);
   if (!annulus && c.gravity != 0.0) top.fail("gravity", "must be 0 in a periodic box");
   scales.gravity = c.gravity;
-
   if (top.has("drive")) {
     if (!annulus) top.fail_forbidden("drive", "in a periodic box");
-    const Section drive = top.section("drive");
-    drive.allow_only({"shape", "amplitude", "frequency", "phase", "flat_base"});
-    DriveShape shape = DriveShape::Sawtooth;
-    if (!parse_drive_shape(drive.word("shape", "sawtooth"), shape))
-      drive.fail("shape", "must be sawtooth, ramp or sine");
-    const double amplitude = drive.number("amplitude", Kind::Length);
-    if (amplitude < 0.0) drive.fail("amplitude", "must be >= 0");
-    const double frequency = drive.positive("frequency");
-    c.drive = BaseDrive(shape, amplitude, frequency, drive.number("phase", Kind::Plain, 0.0));
-    c.flat_base = drive.boolean("flat_base", false);
-    if (amplitude > 0.0) scales.period = c.drive.period();
+    read_drive(top.section("drive"), c, scales);
   }
   const double highest_base = c.base_top();
-
   if (annulus && domain.has("lid") && !is_none(domain.node("lid"))) {
     c.lid_height = domain.number("lid", Kind::Length);
     if (c.lid_height < highest_base + c.diameter)
@@ -542,202 +799,21 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   }
   scene.seed = static_cast<std::uint64_t>(top.integer("seed", 0, INT64_MAX, 1));
 
-  // Initial state.
-  const Section initial = top.section("initial");
-  initial.allow_only({"data_file", "height", "velocity_sd"});
-  InitialSettings &init = scene.initial;
-  if (initial.has("data_file")) {
-    for (const char *key : {"height", "velocity_sd"})
-      if (initial.has(key)) initial.fail_forbidden(key, "with initial.data_file");
-    init.data_file = resolve(scene_dir, initial.word("data_file", ""));
-    scene.origins["initial.data_file"] = {initial.origin("data_file", "").where,
-                                          "'" + init.data_file + "'"};
-    if (!std::filesystem::is_regular_file(init.data_file))
-      initial.fail("data_file", "names no readable file (" + init.data_file + ")");
-  } else {
-    if (!initial.has("velocity_sd")) initial.fail_missing("velocity_sd", "or initial.data_file");
-    init.velocity_sd = initial.non_negative("velocity_sd", Kind::Speed, 0.0);
-    if (annulus) {
-      std::tie(init.height_from, init.height_to) =
-          initial.range("height", Kind::Length, {0.5 * c.diameter, 20.0 * c.diameter});
-      if (init.height_from < 0.5 * c.diameter)
-        initial.fail("height", "must start at least sigma/2 above the highest base position");
-      if (c.lid_height < highest_base + init.height_to + 0.5 * c.diameter)
-        initial.fail("height", "must end at least sigma/2 below the lid");
-    } else if (initial.has("height")) {
-      initial.fail_forbidden("height", "in a periodic box (grains fill the box)");
-    }
-  }
-
-  // Number of grains.
-  const double box_volume = c.box[0] * c.box[1] * c.box[2];
-  if (grains.has("packing_fraction")) {
-    if (annulus) grains.fail_forbidden("packing_fraction", "in the annulus; give grains.count");
-    if (grains.has("count")) grains.fail("count", "and grains.packing_fraction: give only one");
-    const double eta = grains.positive("packing_fraction");
-    scene.origins["grains.packing_fraction"] = grains.origin("packing_fraction", "");
-    scene.grains = static_cast<std::size_t>(std::llround(eta * box_volume / scene.grain_volume()));
-    if (scene.grains == 0) grains.fail("packing_fraction", "gives no grain in the box");
-  } else if (grains.has("count")) {
-    scene.grains = static_cast<std::size_t>(grains.integer("count", 1, 100000000, 0));
-    scene.origins["grains.count"] = grains.origin("count", "");
-  } else if (init.data_file.empty()) {
-    grains.fail_missing("count");
-  }
-  if (init.data_file.empty()) {
-    const double ri = c.geometry.inner_radius(), ro = c.geometry.outer_radius();
-    const double space =
-        annulus ? M_PI * (ro * ro - ri * ri) * (init.height_to - init.height_from + c.diameter)
-                : box_volume;
-    const double eta = scene.grains * scene.grain_volume() / space;
-    if (eta > kMaxPlacementPackingFraction) {
-      const char *key = grains.has("count") ? "count" : "packing_fraction";
-      grains.fail(key, "is too many to place at random: packing fraction " + format_number(eta) +
-                           " of the placement volume exceeds " +
-                           format_number(kMaxPlacementPackingFraction) +
-                           (annulus ? "; raise initial.height" : ""));
-    }
-  }
-
-  // Run times.
+  read_initial_state(top.section("initial"), scene_dir, scene);
+  read_grain_count(grains, scene);
   const Section run = top.section("run");
-  run.allow_only({"equilibration", "averaging", "sample_interval", "max_events"});
-  RunSettings &r = scene.run;
-  r.equilibration = run.non_negative("equilibration", Kind::Time, 0.0);
-  r.averaging = run.non_negative("averaging", Kind::Time, 0.0);
-  if (r.end_time() <= 0.0) run.fail("averaging", "and run.equilibration must not both be 0");
-  scene.origins["run.equilibration"] = run.origin("equilibration", "0");
-  scene.origins["run.averaging"] = run.origin("averaging", "0");
-  if (scene_speed_scale(scene) > 0.0) {
-    const bool own = annulus && std::max(c.gravity, c.drive.peak_speed()) > 0.0;
-    const std::string problem =
-        end_time_problem(scene, scene_speed_scale(scene),
-                         own ? "the larger of sqrt(g sigma) and the drive's peak speed"
-                             : "sqrt(3) initial.velocity_sd");
-    if (!problem.empty()) throw InputError(problem);
-  }
-  r.max_events = static_cast<std::uint64_t>(run.integer("max_events", 0, INT64_MAX, 0));
-
-  // Outputs.
-  const Section output = top.section("output");
-  output.allow_only({"directory", "fields", "log", "snapshot", "snapshot_interval", "data_file",
-                     "equilibrated_data_file", "log_interval"});
-  OutputSettings &o = scene.output;
-  o.directory = output.word("directory", ".");
-  const KeyOrigin directory = output.origin("directory", "'.'");
-  // The origin of a file name: its key, else output.directory when that was
-  // given (it makes the path), else the scene; the path as resolved.
-  auto file_key = [&](const char *key, const std::string &fallback) {
-    const std::string file = output_path(output, key, fallback, o.directory);
-    KeyOrigin where = output.origin(key, "");
-    if (!output.has(key) && output.has("directory")) where.where = directory.where;
-    where.got = "'" + file + "'" + (output.has(key) ? "" : ", the default");
-    scene.origins[std::string("output.") + key] = where;
-    return file;
-  };
-  o.fields = file_key("fields", annulus ? "fields.txt" : "");
-  if (!annulus && !o.fields.empty()) output.fail_forbidden("fields", "in a periodic box");
-  o.log = file_key("log", "log.edmd");
-  o.snapshot = file_key("snapshot", "final.snapshot");
-  o.data_file = file_key("data_file", "final.data");
-  o.equilibrated_data_file = file_key("equilibrated_data_file", "");
-  o.log_interval = output.positive("log_interval", Kind::Time, o.log_interval);
-  scene.origins["output.log_interval"] = output.origin("log_interval", "0.1");
-  // Unbounded outputs are refused (issue 15, item 7): a log row costs a line
-  // and a state check, so rows at every event would fill a disk.
-  const double log_rows = r.end_time() / o.log_interval;
-  if (!(log_rows <= kMaxLogRows))
-    output.fail("log_interval", "gives " + format_number(log_rows) +
-                                    " log rows up to t = " + format_number(r.end_time()) +
-                                    " s, more than " + format_number(kMaxLogRows));
-  if (output.has("snapshot_interval") && !is_none(output.node("snapshot_interval"))) {
-    o.snapshot_interval = output.positive("snapshot_interval", Kind::Time);
-    scene.origins["output.snapshot_interval"] = output.origin("snapshot_interval", "none");
-    if (o.snapshot.empty())
-      output.fail("snapshot_interval", "needs output.snapshot, the file the snapshots replace");
-    const double snapshots = r.end_time() / o.snapshot_interval;
-    if (!(snapshots <= kMaxSnapshots))
-      output.fail("snapshot_interval", "gives " + format_number(snapshots) +
-                                           " snapshots up to t = " + format_number(r.end_time()) +
-                                           " s, more than " + format_number(kMaxSnapshots));
-  }
+  read_run_times(run, scene);
+  read_outputs(top.section("output"), scene);
 
   // Sampling and binning of the fields.
   // Without fields (output.fields: none) the binning and sampling keys are
   // not used, so that one option turns the fields off.
   const Section binning = top.section("binning");
   if (!annulus && binning.present()) top.fail_forbidden("binning", "in a periodic box");
-  if (o.fields.empty()) return scene;
-  if (r.averaging > 0.0) {
-    if (!run.has("sample_interval")) run.fail_missing("sample_interval", "to sample the fields");
-    r.sample_interval = run.positive("sample_interval", Kind::Time);
-    if (r.sample_interval > r.averaging)
-      run.fail("sample_interval", "must not exceed run.averaging");
-    // The sample count is a whole number computed from this ratio.
-    const double samples = r.averaging / r.sample_interval;
-    if (!(samples <= kMaxSamples))
-      run.fail("sample_interval", "gives " + format_number(samples) +
-                                      " samples over run.averaging, more than " +
-                                      format_number(kMaxSamples));
-    scene.origins["run.sample_interval"] = run.origin("sample_interval", "");
-  }
-  if (binning.has("significance"))
-    binning.fail("significance", "is now a key of the rolls section (rolls.significance)");
-  binning.allow_only(
-      {"dr", "dz", "z_hi", "weighting", "sectors", "block", "min_weight", "band", "reduced"});
-  BinningSettings &b = scene.binning;
-  b.dr = binning.positive("dr", Kind::Plain, b.dr);
-  b.dz = binning.positive("dz", Kind::Plain, b.dz);
-  b.z_hi = binning.number("z_hi", Kind::Length, 20.0 * c.diameter);
-  const double z_lo = c.drive.mean_height();
-  if (b.z_hi <= z_lo) binning.fail("z_hi", "must be above the base's mean height");
-  const std::string weighting = binning.word("weighting", "centre");
-  if (weighting != "centre" && weighting != "center" && weighting != "overlap")
-    binning.fail("weighting", "must be centre, center or overlap");
-  b.overlap_weighting = weighting == "overlap";
-  b.sectors = static_cast<int>(binning.integer("sectors", 1, 100000, 1));
-  b.block = static_cast<int>(binning.integer("block", 1, INT32_MAX, b.block));
-  b.min_weight = binning.non_negative("min_weight", Kind::Plain, b.min_weight);
-  const HeightBand band = default_temperature_band(z_lo, c.diameter);
-  std::tie(b.band_lo, b.band_hi) = binning.range("band", Kind::Length, {band.lo, band.hi});
-  b.reduced = binning.boolean("reduced", b.reduced);
-  if (b.reduced && c.gravity <= 0.0) binning.fail("reduced", "needs gravity > 0");
-  // The bin counts (issue 15, item 11: a huge ratio overflowed the int
-  // count, and --check passed the scene).
-  const EngineConfig &ce = scene.engine;
-  try {
-    bin_count(ce.geometry.inner_radius(), ce.geometry.outer_radius(), b.dr * ce.diameter);
-  } catch (const std::invalid_argument &e) {
-    binning.fail("dr", std::string("(in sigma) gives no usable radial bins: ") + e.what());
-  }
-  try {
-    bin_count(z_lo, b.z_hi, b.dz * ce.diameter);
-  } catch (const std::invalid_argument &e) {
-    binning.fail("dz", std::string("(in sigma) gives no usable height bins: ") + e.what());
-  }
-  const GridSpec spec = field_grid(scene);
-  if (static_cast<double>(spec.nr) * spec.nz > static_cast<double>(kMaxBins))
-    binning.fail("dr", "and binning.dz give " + std::to_string(spec.nr) + " x " +
-                           std::to_string(spec.nz) + " bins, too many");
-
-  // The roll criterion: each key a field of RollCriterion, checked by the
-  // core (whose message names the key and its value) as it is read, so that
-  // an error is the key's just read.
-  const Section rolls = top.section("rolls");
-  RollCriterion &criterion = scene.criterion;
-  std::vector<const char *> names;
-  for (const CriterionKey &key : kCriterionKeys) names.push_back(key.name);
-  rolls.allow_only(names);
-  for (const CriterionKey &key : kCriterionKeys) {
-    criterion.*key.field = rolls.number(key.name, Kind::Plain, criterion.*key.field);
-    const std::string invalid = criterion_error(criterion);
-    if (!invalid.empty()) rolls.fail_with(key.name, invalid);
-  }
-  // Wall bands that do not fit the grid: an error when asked for, else no
-  // roll analysis (the field files say why).
-  const std::string unsuitable =
-      criterion_error(criterion, CylindricalGrid(spec), scene.engine.diameter);
-  if (!unsuitable.empty() && rolls.has("wall_band")) rolls.fail_with("wall_band", unsuitable);
+  if (scene.output.fields.empty()) return scene;
+  read_sampling(run, scene);
+  const GridSpec spec = read_binning(binning, scene);
+  read_roll_criterion(top.section("rolls"), spec, scene);
   return scene;
 }
 
