@@ -5,6 +5,7 @@
 #include "fix_annulus_base.h"
 
 #include "annulus_args.h"
+#include "annulus_lammps_time.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -65,7 +66,7 @@ FixAnnulusBase::FixAnnulusBase(LAMMPS *lmp, int narg, char **arg) :
   iarg += 4;
 
   // By default the drive's clock starts when the fix is defined.
-  double phase = 0.0, mean_height = 0.0, time_origin = simulation_time();
+  double phase = 0.0, mean_height = 0.0, time_origin = annulus_simulation_time(lmp);
   int time_origin_arg = -1;
   while (iarg < narg) {
     const std::string word = arg[iarg];
@@ -133,9 +134,9 @@ void FixAnnulusBase::setup(int vflag)
 {
   // The drive's clock must resolve the period over the whole run.
   const double end_time =
-      simulation_time() +
+      annulus_simulation_time(lmp) +
       static_cast<double>(std::max<bigint>(update->laststep - update->ntimestep, 0)) * update->dt;
-  for (double t : {simulation_time(), end_time}) {
+  for (double t : {annulus_simulation_time(lmp), end_time}) {
     const std::string problem = drive.clock_problem(t);
     if (!problem.empty()) error->all(FLERR, "Fix annulus/base: {}", problem);
   }
@@ -148,7 +149,7 @@ void FixAnnulusBase::setup(int vflag)
 void FixAnnulusBase::post_force(int /*vflag*/)
 {
   const std::vector<int> &list = begin_contacts();
-  const double t = simulation_time();
+  const double t = annulus_simulation_time(lmp);
   const double base_height = drive.position(t);
   const double base_velocity[3] = {0.0, 0.0, drive.velocity(t)};
 
@@ -229,9 +230,9 @@ double FixAnnulusBase::compute_vector(int n)
 {
   switch (n) {
   case POSITION:
-    return drive.position(simulation_time());
+    return drive.position(annulus_simulation_time(lmp));
   case VELOCITY:
-    return drive.velocity(simulation_time());
+    return drive.velocity(annulus_simulation_time(lmp));
   case WORK:
     return totals(0).work;
   case DISSIPATED:

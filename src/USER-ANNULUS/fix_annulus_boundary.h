@@ -17,7 +17,6 @@
 
 #include "fix.h"
 
-#include "annulus_lammps_time.h"
 #include "annulus_restart_layout.h"
 #include "fix_annulus_contact_model.h"
 
@@ -149,9 +148,6 @@ class FixAnnulusBoundary : public Fix {
   // contact model it tells whether the forces stored in a restart file are
   // those this fix would apply.
   virtual std::string geometry_description() const = 0;
-
-  // Simulation time of the current timestep, as every style reckons it.
-  double simulation_time() const { return annulus_simulation_time(lmp); }
 
   // Smallest contact duration on a surface, for the stability check.
   double contact_time(const Surface &surface, double min_mass, double min_radius) const;

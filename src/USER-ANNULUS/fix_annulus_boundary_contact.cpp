@@ -6,6 +6,7 @@
 #include "fix_annulus_boundary.h"
 
 #include "annulus_contact_step.h"
+#include "annulus_lammps_time.h"
 
 #include "atom.h"
 #include "error.h"
@@ -60,7 +61,7 @@ const std::vector<int> &FixAnnulusBoundary::begin_contacts()
   }
 
   replayed.assign(atom->nlocal, 0);
-  const double now = simulation_time();
+  const double now = annulus_simulation_time(lmp);
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   for (int i : list) {
     const double *state = last_state[i];
@@ -86,7 +87,7 @@ void FixAnnulusBoundary::end_of_step()
   // The state this step left, for the next run's setup (see above); only
   // candidates can hold a force of this step.
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double now = simulation_time();
+  const double now = annulus_simulation_time(lmp);
   for (int i : candidates) {
     double *state = last_state[i];
     for (int k = 0; k < 3; k++) {
