@@ -77,20 +77,14 @@ Measurement run_scene(const char *name, const EngineConfig &c, std::size_t n, do
   const Tallies a = engine.tallies();
   const Measurement m = time_events(engine, events);
   print(name, n, m);
-  const Tallies &b = engine.tallies();
-  const double per = 1.0 / double(b.events - a.events);
-  const std::uint64_t collisions = b.grain_collisions + b.base_collisions + b.inner_collisions +
-                                   b.outer_collisions - a.grain_collisions - a.base_collisions -
-                                   a.inner_collisions - a.outer_collisions;
+  const Tallies d = engine.tallies().since(a);
+  const double per = 1.0 / double(d.events);
+  const std::uint64_t collisions = d.collisions() - d.lid.collisions;
   std::printf("%26s   per event: grain %.2f base %.3f walls %.3f crossings %.2f; tc-elastic "
               "%.1f%% of collisions; max overlap %.1e sigma\n",
-              "", per * double(b.grain_collisions - a.grain_collisions),
-              per * double(b.base_collisions - a.base_collisions),
-              per * double(b.inner_collisions + b.outer_collisions - a.inner_collisions -
-                           a.outer_collisions),
-              per * double(b.cell_crossings - a.cell_crossings),
-              100.0 * double(b.tc_elastic - a.tc_elastic) / double(collisions),
-              engine.max_overlap_seen());
+              "", per * double(d.grain.collisions), per * double(d.base.collisions),
+              per * double(d.inner.collisions + d.outer.collisions), per * double(d.cell_crossings),
+              100.0 * double(d.tc_elastic()) / double(collisions), engine.max_overlap_seen());
   return m;
 }
 

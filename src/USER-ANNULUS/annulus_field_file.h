@@ -1,6 +1,7 @@
 // The text files of time-averaged annulus fields, written alike by fix
 // annulus/ave and the reference engine, and read back for a new roll
-// analysis by tools/annulus-rolls (docs/fix_annulus_ave.rst).
+// analysis by annulus-rolls, built from tools/rolls (docs/annulus_rolls.rst,
+// docs/fix_annulus_ave.rst).
 //   <file>         one row per (r, z) bin
 //   <file>.z       profiles against height: eta(z), the rows' net flux and
 //                  the walls' down-flux
@@ -27,6 +28,24 @@ namespace annulus {
 
 constexpr int kFieldFileFormat = 2;
 
+// The collisions of one kind over the averaging window, as the hard-sphere
+// engine counts them (docs/annulus_edmd.rst, "Per-boundary diagnostics"):
+// written to the header as '# contacts NAME: ...'.
+struct ContactSummary {
+  std::string name;           // grains, base, inner, outer or lid
+  double configured = 0.0;    // the restitution the scene sets
+  unsigned long long collisions = 0;
+  double tc_elastic_share = 0.0;    // of the impacts made elastic by the TC model
+  double graze_share = 0.0;         // of the collisions whose rebound a speed floor set
+  double dissipated = 0.0;          // energy lost (box units)
+  double energy_weighted = 0.0, collision_weighted = 0.0;    // effective restitutions
+};
+
+// The line (without '# ') that gives c in the field files' headers and the
+// engine's log; energy_scale converts the dissipated energy to the file's
+// unit (that of the temperatures).
+std::string contact_line(const ContactSummary &c, double energy_scale = 1.0);
+
 struct FieldFileSettings {
   std::string source;                     // e.g. "LAMMPS fix annulus/ave" or "annulus-edmd"
   double time = 0.0;                      // simulation time of the writing
@@ -51,6 +70,7 @@ struct FieldFileSettings {
   // dissipation; reported when inner_restitution > 0.
   double inner_restitution = 0.0, outer_restitution = 0.0;
   double inner_radius = 0.0, outer_radius = 0.0;
+  std::vector<ContactSummary> contacts;    // empty: no such lines
 };
 
 // The analysis written to the files, computed once from the accumulator.

@@ -104,6 +104,16 @@ def check_bins(check: Checks, fields: str, ds: annulus.DataSet) -> None:
     check(len(meta["cells"]) == int(header["cells"][1]) and
           [c["number"] for c in meta["cells"]] == list(range(1, len(meta["cells"]) + 1)),
           f"{len(meta['cells'])} '# cell K:' lines, the '# cells:' line's {header['cells'][1]}")
+    # The engine's collisions of each kind, as its '# contacts KIND:' lines
+    # give them (the monolayer has a base, both walls and no lid; the first
+    # line is the grains').
+    contacts, first = meta["contacts"], header["contacts"]
+    check(sorted(contacts) == ["base", "grains", "inner", "outer"] and first[1] == "grains:" and
+          contacts["grains"]["collisions"] == int(first[first.index("collisions") + 1]) and
+          all(c["collisions"] > 0 and c["e_energy"] >= c["e_set"] - 1e-9
+              for c in contacts.values()),
+          f"contacts lines for {sorted(contacts)}, the grains' collisions as in the file, "
+          "each e_energy >= e_set")
     check(meta["units"]["reduced"] and math.isclose(meta["units"]["sigma"], 0.005)
           and math.isclose(ds.r_lo, 17.5 / 5.0) and math.isclose(ds.r_hi, 72.5 / 5.0),
           f"reduced units, sigma {meta['units']['sigma']}, r {ds.r_lo:g} to {ds.r_hi:g} sigma")

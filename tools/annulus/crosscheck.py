@@ -223,6 +223,30 @@ def budget(rows: list[Row], time_of: Callable[[Row], float],
     return out
 
 
+def contact_report(contacts: dict[str, dict[str, Any]]) -> list[str]:
+    """The hard-sphere run's collisions of each kind over its averaging
+    window (the field file's '# contacts KIND:' lines): how far the
+    restitution the grains met is from the scene's."""
+    if not contacts:
+        return []
+    fmt = lambda x: "n/a" if not math.isfinite(x) else f"{x:.4g}"
+    lines = ["", "hard-sphere collisions over the averaging window: restitution set, met "
+             "(energy- and collision-weighted), TC-elastic share of the impacts",
+             f"{'kind':<7} {'collisions':>11} {'e_set':>7} {'e_energy':>9} {'e_collision':>11} "
+             f"{'TC share':>9}"]
+    for kind, c in contacts.items():
+        lines.append(f"{kind:<7} {c['collisions']:>11d} {fmt(c['e_set']):>7} "
+                     f"{fmt(c['e_energy']):>9} {fmt(c['e_collision']):>11} "
+                     f"{fmt(c['tc_elastic_share']):>9}")
+    off = [kind for kind, c in contacts.items()
+           if abs(c["e_energy"] - c["e_set"]) > 0.05 * max(c["e_set"], 0.05)]
+    if off:
+        lines.append("warning: the restitution met differs from the one set by more than 5% at "
+                     + ", ".join(off) + " (TC-elastic impacts): the hard-sphere reference there is "
+                     "not the scene's restitution; compare with a smaller tc")
+    return lines
+
+
 def engine_rows(log_path: str) -> list[Row]:
     rows = table_rows(log_path, "time[s]")
     if len(rows) < 2:
@@ -505,6 +529,7 @@ def report(args: argparse.Namespace, soft: DataSet, hard: DataSet,
                      f"{fmt(z):>7}")
     lines.append("(soft grain-grain dissipation closes the balance; hard-sphere TC-elastic "
                  f"fraction of collisions {fmt(hb.get('tc_elastic', math.nan))})")
+    lines += contact_report(hard.bins.meta.get("contacts", {}))
     hard_total = float(hard.bins.meta.get("time", 0.0))    # the engine starts at t = 0
     lines += ["", "CPU time (user + sys) per simulated second (whole runs):",
               f"  soft (LAMMPS, {sb['span']:.4g} s simulated): {soft_time / sb['span']:.4g} s",

@@ -37,11 +37,14 @@ WALL_VERDICTS = ("carries", "free", "undecided")
 CELL_SENSES = ("clockwise", "counterclockwise")
 CELL_KINDS = ("roll", "eddy", "cell")
 BOUNDARIES = ("inner", "outer", "base")
+# The kinds of collision of the '# contacts KIND:' lines (hard-sphere engine).
+CONTACT_KINDS = ("grains", "base", "inner", "outer", "lid")
 
 # The header lines by their layout after '# ': '{name}' is one value, kept
 # under that name in FieldFile.meta[key] (a whole number for the names of
 # INTEGER_VALUES, the word itself for WORD_VALUES, else a number, which may
-# be nan or inf). 'cells' holds the '# cell K:' lines, a list in order.
+# be nan or inf). 'cells' holds the '# cell K:' lines, a list in order;
+# 'contacts' the '# contacts KIND:' lines, a dict by kind.
 WALL_LAYOUT = ("{verdict} band_edge_r {band_edge_r} rows {rows} down {down} up {up} "
                "confidence {confidence} mean_down_flux {mean_down_flux} error {error}")
 HEADER_LINES = {
@@ -69,13 +72,16 @@ HEADER_LINES = {
                 "r {negative_r} z {negative_z}",
     "walls": "walls: e_iw {e_iw} e_ow {e_ow} equal-dissipation e_ow (Eq. 5) {e_ow_equal}",
     "band": "band: z from {lo} to {hi}",
+    "contacts": "contacts {contact}: collisions {collisions} tc_elastic_share {tc_elastic_share} "
+                "graze_share {graze_share} dissipated {dissipated} e_set {e_set} e_energy {e_energy} "
+                "e_collision {e_collision}",
     "autocorrelation": "autocorrelation (lag 1, over blocks): psi_positive {psi_positive} "
                        "psi_negative {psi_negative} order {order}",
 }
 INTEGER_VALUES = {"nr", "nz", "ntheta", "samples", "blocks", "samples_per_block", "code",
                   "bulk_rows", "rows", "down", "up", "count", "roll", "eddy", "cell", "number",
-                  "edges"}
-WORD_VALUES = {"name", "weighting", "verdict", "sense", "kind", "touches"}
+                  "edges", "collisions"}
+WORD_VALUES = {"name", "weighting", "verdict", "sense", "kind", "touches", "contact"}
 # In every file of a set (FILE and its companions); '# walls:' only with an
 # inner wall, '# band:' in FILE.r, '# autocorrelation' in FILE.rolls.
 REQUIRED_LINES = ("grid", "units", "grains", "samples", "window", "rolls", "criterion",
@@ -164,6 +170,8 @@ def shape_header(key: str, v: dict[str, Any], where: str) -> Any:
              for side in ("positive", "negative")}
     elif key == "band":
         v = (v["lo"], v["hi"])
+    elif key == "contacts":
+        one_of(v["contact"], CONTACT_KINDS, "kind of contact", where)
     return v
 
 
@@ -175,7 +183,7 @@ class FieldFile:
                  allow_empty: bool = False) -> None:
         import numpy as np
         self.path = path
-        self.meta: dict[str, Any] = {"cells": []}
+        self.meta: dict[str, Any] = {"cells": [], "contacts": {}}
         # The lines as read, by meta key: what SHARED_LINES compares.
         self.header_lines: dict[str, str] = {}
         self.columns: list[str] | None = None
@@ -283,6 +291,11 @@ class FieldFile:
                                      f"{len(self.meta['cells'])} cells (expected cell "
                                      f"{len(self.meta['cells']) + 1})")
                 self.meta["cells"].append(values)
+                return
+            if key == "contacts":
+                if values["contact"] in self.meta["contacts"]:
+                    raise InputError(f"{where}: a second '# contacts {values['contact']}:' line")
+                self.meta["contacts"][values.pop("contact")] = values
                 return
             if key in self.meta:
                 raise InputError(f"{where}: a second {line_name(key)} line")

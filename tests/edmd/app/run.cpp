@@ -240,6 +240,7 @@ namespace {
       s.current_block = current_;
       s.blocks = accumulator_.block_sums();
       s.sector_counts = sector_counts_;
+      s.start_tallies = start_tallies_;
       return s;
     }
 
@@ -269,12 +270,18 @@ namespace {
       in_block_ = s.samples_in_block;
       samples_ = s.samples;
       sector_counts_ = s.sector_counts;
+      start_tallies_ = s.start_tallies;
       return "";
     }
 
-    // A window that starts after the equilibration (a restart that does not
-    // continue one): the field files give its start.
-    void start_window_at(double t) { window_start_ = t; }
+    // The window's start: the end of the equilibration, or a restart that
+    // does not continue a window. The field files give its time, and the
+    // collisions since then (the contacts lines).
+    void start_window(double t, const Tallies &tallies)
+    {
+      window_start_ = t;
+      start_tallies_ = tallies;
+    }
 
     // The outcome of write(): the log's note, and when the set could not be
     // written to output.fields, why and where it went instead.
@@ -288,14 +295,16 @@ namespace {
     // written to output.fields goes whole to the first fallback that takes
     // it (issue 15, item 3: the averages are kept), as fix annulus/ave
     // does; throws when none does.
-    Written write(double time)
+    Written write(const Engine &engine)
     {
+      const double time = engine.time();
       if (samples_ == 0) return {"fields: no sample in this run, no field file written", ""};
       if (in_block_ > 0) commit(current_, in_block_);
       in_block_ = 0;
       FieldFileSettings settings = field_file_settings(scene_);
       settings.time = time;
       settings.window_start = window_start_;
+      settings.contacts = contact_summaries(engine.tallies().since(start_tallies_), scene_.engine);
       const FieldAnalysis analysis = analyse_fields(accumulator_, settings, sector_counts_);
       const std::string &path = scene_.output.fields;
       const std::vector<std::string> destinations =
@@ -346,6 +355,7 @@ namespace {
     std::vector<double> sector_counts_;
     std::vector<Grain> grains_;
     double window_start_;
+    Tallies start_tallies_;
   };
 
   // ------------------------------------------------------------ outputs --
@@ -659,12 +669,16 @@ namespace {
                 format_number(scene.run.end_time()) + " s");
   }
 
-  // The log's last line: the events, the largest overlap, the energy balance.
-  std::string end_note(const Engine &engine)
+  // The log's last lines: the collisions of each kind since t = 0
+  // (docs/annulus_edmd.rst, "Per-boundary diagnostics"), then the events,
+  // the largest overlap and the energy balance.
+  void write_end_notes(RunLog &log, const Engine &engine)
   {
-    return "end: " + std::to_string(engine.tallies().events) + " events, largest overlap seen " +
-           format_number(engine.max_overlap_seen()) + " sigma, energy balance residual " +
-           format_number(engine.energy_residual());
+    for (const ContactSummary &c : contact_summaries(engine.tallies(), engine.config()))
+      log.comment(contact_line(c));
+    log.comment("end: " + std::to_string(engine.tallies().events) +
+                " events, largest overlap seen " + format_number(engine.max_overlap_seen()) +
+                " sigma, energy balance residual " + format_number(engine.energy_residual()));
   }
 
 }    // namespace
@@ -744,7 +758,7 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
       std::string why = "the snapshot carries no averaging window";
       if (restart.fields) why = fields->restore(*restart.fields, options.restart);
       if (!why.empty() && t_start > t_eq) {
-        fields->start_window_at(t_start);
+        fields->start_window(t_start, engine->tallies());
         notes.push_back("fields: a new averaging window starts at the restart, t = " +
                         format_number(t_start) + " s: " + why);
       } else if (why.empty()) {
@@ -786,6 +800,9 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
                    t_end);
   snapshots.skip_through(t_start);
   bool equilibrated_pending = !o.equilibrated_data_file.empty() && t_eq >= t_start;
+  // The window's collision tallies start at the end of the equilibration
+  // (a window continued from a snapshot carries its own).
+  bool window_start_pending = fields && fields->samples() == 0 && t_eq >= t_start;
   double snapshot_at = NAN;    // time of the last periodic snapshot written
 
   auto write_state = [&]() {
@@ -819,7 +836,7 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
              ": continue with --restart " + o.snapshot + " and another --output-dir";
     }
     log.comment(std::string("stopped: ") + signal_name(signal) + " " + at + next);
-    log.comment(end_note(*engine));
+    write_end_notes(log, *engine);
     throw Interrupted(std::string("stopped by ") + signal_name(signal) + " " + at + next, signal);
   };
 
@@ -833,7 +850,7 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
       if (samples.pending()) stop = std::min(stop, samples.time());
       if (logs.pending()) stop = std::min(stop, logs.time());
       if (snapshots.pending()) stop = std::min(stop, snapshots.time());
-      if (equilibrated_pending) stop = std::min(stop, t_eq);
+      if (equilibrated_pending || window_start_pending) stop = std::min(stop, t_eq);
       // In chunks of events, to see a signal soon; the engine's trajectory
       // does not depend on where it pauses.
       while (stop > t) {
@@ -856,6 +873,10 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
               (o.snapshot.empty() ? "" : "; snapshot written to " + o.snapshot));
         }
         if (signals.received()) stop_on_signal();
+      }
+      if (window_start_pending && t == t_eq) {
+        fields->start_window(t, engine->tallies());
+        window_start_pending = false;
       }
       if (samples.pending() && samples.time() == t) {
         fields->sample(*engine);
@@ -890,7 +911,7 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
     progress.clear();
     log.row(*engine);
     log.comment(std::string("stopped: ") + failure.what());
-    log.comment(end_note(*engine));
+    write_end_notes(log, *engine);
     const bool equilibrated_written = !equilibrated_pending && !o.equilibrated_data_file.empty();
     std::vector<std::string> kept{"the log"};
     if (equilibrated_written) kept.push_back("the equilibrated data file");
@@ -914,11 +935,11 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   std::string fallback;
   if (fields) {
     FieldSampler::Written written;
-    write_output(scene, "output.fields", [&] { written = fields->write(engine->time()); });
+    write_output(scene, "output.fields", [&] { written = fields->write(*engine); });
     log.comment(written.note);
     fallback = written.fallback;
   }
-  log.comment(end_note(*engine));
+  write_end_notes(log, *engine);
   // The run is complete and its averages kept, but not where the scene
   // says: a script must not take the run for a success.
   if (!fallback.empty())

@@ -90,18 +90,18 @@ void RunLog::row(const Engine &engine)
   last_wall_ = now;
   last_events_ = t.events;
   have_last_ = true;
-  const std::uint64_t collisions = t.grain_collisions + t.base_collisions + t.inner_collisions +
-                                   t.outer_collisions + t.lid_collisions;
+  const std::uint64_t collisions = t.collisions();
   // A grain-grain collision counts for both grains.
   const double per_grain =
-      engine.size() ? static_cast<double>(collisions + t.grain_collisions) / engine.size() : 0.0;
-  const double tc_fraction = collisions ? static_cast<double>(t.tc_elastic) / collisions : 0.0;
+      engine.size() ? static_cast<double>(collisions + t.grain.collisions) / engine.size() : 0.0;
+  const std::uint64_t impacts = t.impacts();
+  const double tc_fraction = impacts ? static_cast<double>(t.tc_elastic()) / impacts : 0.0;
   char text[512];
   std::snprintf(text, sizeof text,
                 "%.9g %" PRIu64 " %.4g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.6g %.6g",
                 engine.time(), t.events, rate, engine.kinetic_energy(), engine.potential_energy(),
-                t.work_base, t.dissipated_grain, t.dissipated_base, t.dissipated_inner,
-                t.dissipated_outer, t.dissipated_lid, per_grain, tc_fraction);
+                t.work_base, t.grain.dissipated, t.base.dissipated, t.inner.dissipated,
+                t.outer.dissipated, t.lid.dissipated, per_grain, tc_fraction);
   line(text);
 }
 

@@ -5,7 +5,8 @@
 //   collisions_per_grain tc_elastic_fraction
 // Energies and event counts are the engine's running tallies since t = 0
 // (they continue across a restart); events_per_s is the rate of the wall
-// clock since the previous row.
+// clock since the previous row; tc_elastic_fraction is the share of the
+// impacts (Tallies::impacts) that the TC model made elastic.
 #ifndef ANNULUS_EDMD_APP_RUN_LOG_H
 #define ANNULUS_EDMD_APP_RUN_LOG_H
 

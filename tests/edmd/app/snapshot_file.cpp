@@ -18,19 +18,41 @@ namespace {
 
   constexpr const char *kMagic1 = "annulus-edmd snapshot 1";
   constexpr const char *kMagic2 = "annulus-edmd snapshot 2";
+  constexpr const char *kMagic3 = "annulus-edmd snapshot 3";
   // No sane grid has more (the scene allows 10^7 bins of 13 values).
   constexpr std::uint64_t kMaxWindowValues = 1000000000;
 
-  // The tallies in file order: the counts, then the energies.
+  // The tallies in file order: the counts, then the energies. Formats 1 and
+  // 2 hold the collisions and the dissipation of each kind and one total of
+  // TC-elastic collisions (not read back: the impact statistics, TC counts
+  // included, start at a restart from such a file); format 3 each kind's
+  // whole ContactTally.
   template <class Tallies_, class Count, class Energy>
-  void for_each_tally(Tallies_ &t, Count count, Energy energy)
+  void for_each_tally(int format, Tallies_ &t, Count count, Energy energy)
   {
-    for (auto *c : {&t.events, &t.grain_collisions, &t.base_collisions, &t.inner_collisions,
-                    &t.outer_collisions, &t.lid_collisions, &t.cell_crossings, &t.tc_elastic})
-      count(*c);
-    for (auto *e : {&t.work_base, &t.dissipated_grain, &t.dissipated_base, &t.dissipated_inner,
-                    &t.dissipated_outer, &t.dissipated_lid, &t.grain_virial})
-      energy(*e);
+    count(t.events);
+    if (format < 3) {
+      for (const ContactKind &k : kContactKinds) count((t.*k.tally).collisions);
+      count(t.cell_crossings);
+      std::uint64_t tc_total = 0;
+      count(tc_total);
+      energy(t.work_base);
+      for (const ContactKind &k : kContactKinds) energy((t.*k.tally).dissipated);
+      energy(t.grain_virial);
+      return;
+    }
+    count(t.cell_crossings);
+    for (const ContactKind &k : kContactKinds) {
+      auto &c = t.*k.tally;
+      for (auto *n : {&c.collisions, &c.impacts, &c.grazes, &c.tc_elastic}) count(*n);
+    }
+    energy(t.work_base);
+    energy(t.grain_virial);
+    for (const ContactKind &k : kContactKinds) {
+      auto &c = t.*k.tally;
+      for (auto *e : {&c.dissipated, &c.impact_energy, &c.rebound_energy, &c.restitution_excess})
+        energy(*e);
+    }
   }
 
   // The words of one line, read in place (block lines hold ~10^4 values).
@@ -121,6 +143,21 @@ namespace {
     }
     std::fputc('\n', f);
   }
+  void print_tallies(std::FILE *f, const char *name, Tallies t)
+  {
+    std::fputs(name, f);
+    for_each_tally(
+        3, t, [&](std::uint64_t c) { std::fprintf(f, " %" PRIu64, c); },
+        [&](double e) { std::fprintf(f, " %a", e); });
+    std::fputs("\n", f);
+  }
+  void read_tallies(Fields &f, int format, Tallies &t)
+  {
+    for_each_tally(
+        format, t, [&](std::uint64_t &c) { c = f.count(); },
+        [&](double &e) { e = f.finite("an energy tally"); });
+    f.end();
+  }
 
 }    // namespace
 
@@ -129,14 +166,11 @@ void write_snapshot(const std::string &path, const SnapshotFile &file)
   const Snapshot &s = file.state;
   OutputFile out(path);
   std::FILE *f = out.get();
-  std::fprintf(f, "%s\ngrains %s %a %a\ntime %a\ntallies", kMagic2,
+  std::fprintf(f, "%s\ngrains %s %a %a\ntime %a\n", kMagic3,
                file.domain == Domain::PeriodicBox ? "box" : "annulus", file.diameter, file.mass,
                s.time);
-  Tallies t = s.tallies;
-  for_each_tally(
-      t, [&](std::uint64_t c) { std::fprintf(f, " %" PRIu64, c); },
-      [&](double e) { std::fprintf(f, " %a", e); });
-  std::fprintf(f, "\nmax_overlap %a\nparticles %zu\n", s.max_overlap_seen, s.particles.size());
+  print_tallies(f, "tallies", s.tallies);
+  std::fprintf(f, "max_overlap %a\nparticles %zu\n", s.max_overlap_seen, s.particles.size());
   for (const auto &p : s.particles)
     std::fprintf(f, "%a %a %a %a %a %a %a %a %" PRIu64 "\n", p.x, p.y, p.z, p.vx, p.vy, p.vz,
                  p.t_local, p.t_last_collision, p.collisions);
@@ -145,6 +179,7 @@ void write_snapshot(const std::string &path, const SnapshotFile &file)
     std::fprintf(f, "fields %s\nwindow %lld %d %zu %zu %zu\n", w.signature.c_str(), w.samples,
                  w.samples_in_block, w.current_block.size(), w.blocks.size(),
                  w.sector_counts.size());
+    print_tallies(f, "window_tallies", w.start_tallies);
     print_values(f, "current", w.current_block);
     for (const auto &block : w.blocks) print_values(f, "block", block);
     if (!w.sector_counts.empty()) print_values(f, "sectors", w.sector_counts);
@@ -172,13 +207,13 @@ SnapshotFile read_snapshot_file(const std::string &path)
     return Fields(path, line_number, text);
   };
   read_line();
-  const bool format2 = text == kMagic2;
-  if (at_end || (!format2 && text != kMagic1))
-    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1 or 2 (got '" + text +
+  const int format = text == kMagic1 ? 1 : text == kMagic2 ? 2 : text == kMagic3 ? 3 : 0;
+  if (at_end || format == 0)
+    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1, 2 or 3 (got '" + text +
                      "')");
   SnapshotFile file;
   Snapshot &s = file.state;
-  if (format2) {
+  if (format >= 2) {
     Fields f = next();
     f.expect("grains");
     const std::string domain = f.word();
@@ -201,10 +236,7 @@ SnapshotFile read_snapshot_file(const std::string &path)
   {
     Fields f = next();
     f.expect("tallies");
-    for_each_tally(
-        s.tallies, [&](std::uint64_t &c) { c = f.count(); },
-        [&](double &e) { e = f.finite("an energy tally"); });
-    f.end();
+    read_tallies(f, format, s.tallies);
   }
   {
     Fields f = next();
@@ -241,7 +273,7 @@ SnapshotFile read_snapshot_file(const std::string &path)
              " s, is after the snapshot time " + format_number(s.time) + " s (got '" + last + "')");
     s.particles.push_back(p);
   }
-  if (!format2) {
+  if (format == 1) {
     if (read_line() && !text.empty())
       throw InputError(path + ":" + std::to_string(line_number) +
                        ": unexpected text after the last particle");
@@ -271,6 +303,13 @@ SnapshotFile read_snapshot_file(const std::string &path)
       v.end();
       return out;
     };
+    if (format >= 3) {
+      Fields t = next();
+      t.expect("window_tallies");
+      read_tallies(t, format, w.start_tallies);
+    } else {
+      w.start_tallies = s.tallies;    // the impact statistics start here
+    }
     w.current_block = read_values("current", values);
     for (std::uint64_t b = 0; b < blocks; b++) w.blocks.push_back(read_values("block", values));
     if (sectors) w.sector_counts = read_values("sectors", sectors);

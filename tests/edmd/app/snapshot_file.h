@@ -1,21 +1,23 @@
 // Snapshot files: the engine's whole state (Snapshot) as text with every
 // double in C99 hexadecimal notation, so that a restart continues bitwise,
 // with the grains it belongs to and the averaging window of the fields.
-// Format 2 (docs/annulus_edmd.rst, "Snapshot"):
-//   annulus-edmd snapshot 2
+// Format 3 (docs/annulus_edmd.rst, "Snapshot"):
+//   annulus-edmd snapshot 3
 //   grains <annulus|box> <diameter> <mass>
 //   time <t>
-//   tallies <8 counts> <7 energies>      (in the order of struct Tallies)
+//   tallies <counts> <energies>          (snapshot_file.cpp, for_each_tally)
 //   max_overlap <largest overlap seen, sigma>
 //   particles <N>
 //   <x y z vx vy vz t_local t_last_collision collisions>   N lines
 //   [fields <signature>                  the averaging window, when sampled
 //    window <samples> <samples_in_block> <values per block> <blocks> <sectors>
+//    window_tallies <counts> <energies>  the tallies at the window's start
 //    current <values>                    the sums of the block being filled
 //    block <values>                      one line per complete block
 //    sectors <values>]                   when there are sectors
 //   end
-// Format 1 files (no grains line, no fields, no end line) are still read.
+// Format 2 files (tallies without the impact statistics, no window_tallies)
+// and format 1 files (no grains line, no fields, no end line) are still read.
 #ifndef ANNULUS_EDMD_APP_SNAPSHOT_FILE_H
 #define ANNULUS_EDMD_APP_SNAPSHOT_FILE_H
 
@@ -39,6 +41,7 @@ struct FieldWindowState {
   std::vector<double> current_block;
   std::vector<std::vector<double>> blocks;
   std::vector<double> sector_counts;
+  Tallies start_tallies;    // the engine's at the window's start
 };
 
 struct SnapshotFile {

@@ -23,6 +23,100 @@
 
 namespace annulus::edmd {
 
+// ------------------------------------------------------------ the tallies --
+
+double ContactTally::energy_weighted_restitution(double configured) const
+{
+  if (!(impact_energy > 0.0)) return configured;
+  return std::sqrt(rebound_energy / impact_energy);
+}
+
+double ContactTally::collision_weighted_restitution(double configured) const
+{
+  if (impacts == 0) return configured;
+  return configured + restitution_excess / static_cast<double>(impacts);
+}
+
+double ContactTally::tc_elastic_share() const
+{
+  return impacts ? static_cast<double>(tc_elastic) / static_cast<double>(impacts) : 0.0;
+}
+
+double ContactTally::graze_share() const
+{
+  return collisions ? static_cast<double>(grazes) / static_cast<double>(collisions) : 0.0;
+}
+
+ContactTally ContactTally::since(const ContactTally &start) const
+{
+  ContactTally d;
+  d.collisions = collisions - start.collisions;
+  d.impacts = impacts - start.impacts;
+  d.grazes = grazes - start.grazes;
+  d.tc_elastic = tc_elastic - start.tc_elastic;
+  d.dissipated = dissipated - start.dissipated;
+  d.impact_energy = impact_energy - start.impact_energy;
+  d.rebound_energy = rebound_energy - start.rebound_energy;
+  d.restitution_excess = restitution_excess - start.restitution_excess;
+  return d;
+}
+
+std::uint64_t Tallies::collisions() const
+{
+  std::uint64_t sum = 0;
+  for (const ContactKind &k : kContactKinds) sum += (this->*k.tally).collisions;
+  return sum;
+}
+
+std::uint64_t Tallies::impacts() const
+{
+  std::uint64_t sum = 0;
+  for (const ContactKind &k : kContactKinds) sum += (this->*k.tally).impacts;
+  return sum;
+}
+
+std::uint64_t Tallies::tc_elastic() const
+{
+  std::uint64_t sum = 0;
+  for (const ContactKind &k : kContactKinds) sum += (this->*k.tally).tc_elastic;
+  return sum;
+}
+
+double Tallies::dissipated() const
+{
+  double sum = 0.0;
+  for (const ContactKind &k : kContactKinds) sum += (this->*k.tally).dissipated;
+  return sum;
+}
+
+Tallies Tallies::since(const Tallies &start) const
+{
+  Tallies d;
+  d.events = events - start.events;
+  d.cell_crossings = cell_crossings - start.cell_crossings;
+  for (const ContactKind &k : kContactKinds) d.*k.tally = (this->*k.tally).since(start.*k.tally);
+  d.work_base = work_base - start.work_base;
+  d.grain_virial = grain_virial - start.grain_virial;
+  return d;
+}
+
+std::vector<ContactSummary> contact_summaries(const Tallies &t, const EngineConfig &config)
+{
+  const bool annulus = config.domain == Domain::Annulus;
+  const bool present[] = {true, annulus, annulus && config.geometry.inner_radius() > 0.0, annulus,
+                          annulus && std::isfinite(config.lid_height)};
+  std::vector<ContactSummary> out;
+  for (std::size_t i = 0; i < std::size(kContactKinds); ++i) {
+    if (!present[i]) continue;
+    const ContactKind &k = kContactKinds[i];
+    const ContactTally &c = t.*k.tally;
+    const double e = config.*k.restitution;
+    out.push_back({k.name, e, c.collisions, c.tc_elastic_share(), c.graze_share(), c.dissipated,
+                   c.energy_weighted_restitution(e), c.collision_weighted_restitution(e)});
+  }
+  return out;
+}
+
 // ------------------------------------------------------------------ Engine --
 
 Engine::Engine(const EngineConfig &config, const std::vector<ParticleState> &initial, double t0) :

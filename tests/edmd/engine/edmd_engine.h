@@ -6,6 +6,7 @@
 #define ANNULUS_EDMD_ENGINE_H
 
 #include "annulus_drive.h"
+#include "annulus_field_file.h"
 #include "annulus_geometry.h"
 #include "annulus_study.h"
 
@@ -94,24 +95,76 @@ class RunFailure : public std::runtime_error {
 struct ParticleState {
   double x, y, z, vx, vy, vz;
   double t_local = 0.0;
+  // The TC model's clock: the last collision of any kind; -inf: never.
   double t_last_collision = -std::numeric_limits<double>::infinity();
+  std::uint64_t collisions = 0;    // of every kind
+};
+
+// The collisions of one kind: between grains, or of grains with one
+// boundary (docs/annulus_edmd.rst, "Per-boundary diagnostics").
+struct ContactTally {
   std::uint64_t collisions = 0;
+  // Collisions whose rebound the restitution law set: those the impact
+  // statistics below are taken over.
+  std::uint64_t impacts = 0;
+  // Collisions whose rebound a boundary's speed floor set instead (the
+  // separation speed that keeps a grain from sinking into a boundary by
+  // round-off): a grain sliding along the concave outer wall in
+  // ever-shorter chords, or lying on the base.
+  std::uint64_t grazes = 0;
+  std::uint64_t tc_elastic = 0;    // made elastic by the TC model (when e != 1)
+  // Kinetic energy lost (negative when a restitution above 1 injects it)
+  double dissipated = 0.0;
+  // Sums over the impacts of the normal kinetic energy before and after
+  // (1/2 m_eff u^2, m_eff = m at a boundary, m / 2 between grains), and of
+  // the excess of the rebound ratio u_after / u_before over the configured
+  // restitution (kept as an excess so that a run without TC activity gives
+  // the configured value to rounding).
+  double impact_energy = 0.0, rebound_energy = 0.0, restitution_excess = 0.0;
+
+  // The restitution the grains actually met: energy-weighted,
+  // sqrt(rebound / impact energy), and collision-weighted, the mean rebound
+  // ratio; `configured` when there was no impact.
+  double energy_weighted_restitution(double configured) const;
+  double collision_weighted_restitution(double configured) const;
+  double tc_elastic_share() const;    // of the impacts (0 without)
+  double graze_share() const;         // of the collisions (0 without)
+  ContactTally since(const ContactTally &start) const;
 };
 
 struct Tallies {
   std::uint64_t events = 0;    // every processed event, cell crossings included
-  std::uint64_t grain_collisions = 0;
-  std::uint64_t base_collisions = 0, inner_collisions = 0, outer_collisions = 0, lid_collisions = 0;
   std::uint64_t cell_crossings = 0;
-  std::uint64_t tc_elastic = 0;    // collisions made elastic by the TC model
-  double work_base = 0.0;          // energy given to the grains by the base
-  // Kinetic energy lost (negative when a restitution above 1 injects it)
-  double dissipated_grain = 0.0, dissipated_base = 0.0, dissipated_inner = 0.0,
-         dissipated_outer = 0.0, dissipated_lid = 0.0;
+  ContactTally grain, base, inner, outer, lid;
+  double work_base = 0.0;    // energy given to the grains by the base
   // Sum over grain collisions of r_ij . dp_j (= sigma times the impulse): the
   // collisional virial, p V = N T + grain_virial / (3 elapsed time).
   double grain_virial = 0.0;
+
+  std::uint64_t collisions() const;    // of every kind
+  std::uint64_t impacts() const;
+  std::uint64_t tc_elastic() const;
+  double dissipated() const;
+  Tallies since(const Tallies &start) const;    // what happened after `start`
 };
+
+// The kinds of collision in a fixed order (log and field-file lines), with
+// their names and configured restitutions.
+struct ContactKind {
+  const char *name;
+  ContactTally Tallies::*tally;
+  double EngineConfig::*restitution;
+};
+inline constexpr ContactKind kContactKinds[] = {{"grains", &Tallies::grain, &EngineConfig::e_grain},
+                                                {"base", &Tallies::base, &EngineConfig::e_base},
+                                                {"inner", &Tallies::inner, &EngineConfig::e_inner},
+                                                {"outer", &Tallies::outer, &EngineConfig::e_outer},
+                                                {"lid", &Tallies::lid, &EngineConfig::e_lid}};
+
+// The kinds the configuration has (grains always; the base and the outer
+// wall in the annulus, the inner wall with a radius > 0, the lid when finite)
+// with their collisions in `t`, for the log and the field files.
+std::vector<ContactSummary> contact_summaries(const Tallies &t, const EngineConfig &config);
 
 // The whole state needed for a bitwise-identical continuation.
 struct Snapshot {

@@ -154,18 +154,39 @@ double Engine::Impl::sine_base_time(const Motion &p, double t_start, double &spe
 // Reflects the velocity component along the unit normal (nx, ny, nz)
 // pointing from the boundary into the domain, in the frame of a boundary
 // moving at boundary_speed along that normal, leaving the grain separating
-// at least at floor_speed. Returns the dissipated energy.
+// at least at floor_speed, with the boundary's restitution e or, when the
+// TC model makes the collision elastic, 1; records it in `tally`. Returns
+// the dissipated energy.
 double Engine::Impl::reflect(Motion &p, double nx, double ny, double nz, double boundary_speed,
-                             double e, double floor_speed)
+                             double e, bool elastic, double floor_speed, ContactTally &tally)
 {
   const double u = p.vx * nx + p.vy * ny + p.vz * nz - boundary_speed;    // < 0: approaching
-  double u_after = -e * u;
-  if (u_after < floor_speed) u_after = floor_speed;
+  double u_after = -(elastic ? 1.0 : e) * u;
+  const bool grazing = u_after < floor_speed;
+  if (grazing) u_after = floor_speed;
   const double dv = u_after - u;
   p.vx += dv * nx;
   p.vy += dv * ny;
   p.vz += dv * nz;
-  return 0.5 * mass * (u * u - u_after * u_after);
+  const double lost = 0.5 * mass * (u * u - u_after * u_after);
+  ++tally.collisions;
+  tally.dissipated += lost;
+  if (grazing) {
+    ++tally.grazes;
+  } else {
+    if (elastic && e != 1.0) ++tally.tc_elastic;
+    record_impact(tally, mass, -u, u_after, e);
+  }
+  return lost;
+}
+
+void Engine::Impl::record_impact(ContactTally &tally, double effective_mass, double speed_before,
+                                 double speed_after, double configured)
+{
+  ++tally.impacts;
+  tally.impact_energy += 0.5 * effective_mass * speed_before * speed_before;
+  tally.rebound_energy += 0.5 * effective_mass * speed_after * speed_after;
+  tally.restitution_excess += speed_after / speed_before - configured;
 }
 
 void Engine::Impl::collide_boundary(int i, double t)
@@ -174,41 +195,32 @@ void Engine::Impl::collide_boundary(int i, double t)
   Motion &p = motion[i];
   advance(p, t);
   const bool elastic = tc_elastic(g, t);
-  auto restitution = [&](double e) {
-    if (elastic && e != 1.0) ++tallies.tc_elastic;
-    return elastic ? 1.0 : e;
-  };
   switch (g.kind) {
   case Kind::Inner:
   case Kind::Outer: {
     const double r = std::hypot(p.x, p.y);
     const double sign = g.kind == Kind::Inner ? 1.0 : -1.0;    // normal into the annulus
     const double nx = r > 0.0 ? sign * p.x / r : 1.0, ny = r > 0.0 ? sign * p.y / r : 0.0;
-    // A grain left on the wall by round-off (up to ~1e-16 R outside) must
-    // come back in along its chord: a floor on the normal speed of 1e-7 of
-    // the tangential one (1e-14 of the energy) guarantees that, even for
-    // e = 0.
+    // A floor on the normal speed after the impact, as a share of the
+    // tangential one. At the outer wall it makes a grain sliding along it
+    // leave on chords of a least angle (kSlidingSagitta). At the inner
+    // wall, which a tangent leaves, it only brings back a grain left on the
+    // wall by round-off (up to ~1e-16 R outside): 1e-7 (1e-14 of the
+    // energy) does that, even for e = 0.
+    const bool inner = g.kind == Kind::Inner;
     const double normal = p.vx * nx + p.vy * ny;
     const double tangential = std::sqrt(std::max(p.vx * p.vx + p.vy * p.vy - normal * normal, 0.0));
-    const double floor_speed = std::max(min_separation_speed, 1e-7 * tangential);
-    if (g.kind == Kind::Inner) {
-      note_overlap(inner_contact - r, i, -1, Kind::Inner);
-      tallies.dissipated_inner +=
-          reflect(p, nx, ny, 0.0, 0.0, restitution(cfg.e_inner), floor_speed);
-      ++tallies.inner_collisions;
-    } else {
-      note_overlap(r - outer_contact, i, -1, Kind::Outer);
-      tallies.dissipated_outer +=
-          reflect(p, nx, ny, 0.0, 0.0, restitution(cfg.e_outer), floor_speed);
-      ++tallies.outer_collisions;
-    }
+    const double floor_speed =
+        std::max(min_separation_speed, (inner ? 1e-7 : outer_slide_sine) * tangential);
+    note_overlap(inner ? inner_contact - r : r - outer_contact, i, -1, g.kind);
+    ContactTally &tally = inner ? tallies.inner : tallies.outer;
+    const double e = inner ? cfg.e_inner : cfg.e_outer;
+    reflect(p, nx, ny, 0.0, 0.0, e, elastic, floor_speed, tally);
     break;
   }
   case Kind::Lid:
     note_overlap(p.z - lid_contact, i, -1, Kind::Lid);
-    tallies.dissipated_lid +=
-        reflect(p, 0.0, 0.0, -1.0, 0.0, restitution(cfg.e_lid), min_separation_speed);
-    ++tallies.lid_collisions;
+    reflect(p, 0.0, 0.0, -1.0, 0.0, cfg.e_lid, elastic, min_separation_speed, tallies.lid);
     break;
   case Kind::Base: {
     const double depth = base_height(t) + half_sigma - p.z;
@@ -218,11 +230,9 @@ void Engine::Impl::collide_boundary(int i, double t)
     // depth against the largest relative acceleration.
     const double escape = 2.0 * std::sqrt(2.0 * base_acceleration_bound * std::max(depth, 0.0));
     const double ke_before = 0.5 * mass * p.vz * p.vz;
-    const double lost = reflect(p, 0.0, 0.0, 1.0, g.base_speed, restitution(cfg.e_base),
-                                std::max(min_separation_speed, escape));
-    tallies.dissipated_base += lost;
+    const double lost = reflect(p, 0.0, 0.0, 1.0, g.base_speed, cfg.e_base, elastic,
+                                std::max(min_separation_speed, escape), tallies.base);
     tallies.work_base += 0.5 * mass * p.vz * p.vz - ke_before + lost;
-    ++tallies.base_collisions;
     break;
   }
   default:

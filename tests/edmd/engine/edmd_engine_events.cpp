@@ -348,9 +348,10 @@ void Engine::Impl::collide_pair(int ia, int ib, double t)
   note_overlap(sigma - r, ia, ib, Kind::Pair);
   const double nx = dx / r, ny = dy / r, nz = dz / r;
   const double approach = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny + (a.vz - b.vz) * nz;
+  ContactTally &tally = tallies.grain;
   double e = cfg.e_grain;
   if (tc_elastic(grains[ia], t) || tc_elastic(grains[ib], t)) {
-    if (e != 1.0) ++tallies.tc_elastic;
+    if (e != 1.0) ++tally.tc_elastic;
     e = 1.0;
   }
   if (approach > 0.0) {
@@ -361,10 +362,11 @@ void Engine::Impl::collide_pair(int ia, int ib, double t)
     b.vx += j * nx;
     b.vy += j * ny;
     b.vz += j * nz;
-    tallies.dissipated_grain += 0.25 * mass * (1.0 - e * e) * approach * approach;
+    tally.dissipated += 0.25 * mass * (1.0 - e * e) * approach * approach;
     tallies.grain_virial += mass * j * r;
+    record_impact(tally, 0.5 * mass, approach, e * approach, cfg.e_grain);
   }
-  ++tallies.grain_collisions;
+  ++tally.collisions;
   after_collision(ia, t, Kind::Pair, ib);
   after_collision(ib, t, Kind::Pair, ia);
   predict_collisions(ia, t);

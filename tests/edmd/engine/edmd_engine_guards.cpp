@@ -89,14 +89,11 @@ double Engine::Impl::potential() const
 double Engine::Impl::energy_residual() const
 {
   const double energy = kinetic() + potential();
-  const Tallies &a = start_tallies, &b = tallies;
-  const double work = b.work_base - a.work_base;
-  const double lost[] = {
-      b.dissipated_grain - a.dissipated_grain, b.dissipated_base - a.dissipated_base,
-      b.dissipated_inner - a.dissipated_inner, b.dissipated_outer - a.dissipated_outer,
-      b.dissipated_lid - a.dissipated_lid};
+  const Tallies change = tallies.since(start_tallies);
+  const double work = change.work_base;
   double dissipated = 0.0, scale = std::fabs(start_energy) + std::fabs(energy) + std::fabs(work);
-  for (double d : lost) {
+  for (const ContactKind &k : kContactKinds) {
+    const double d = (change.*k.tally).dissipated;
     dissipated += d;
     scale += std::fabs(d);
   }
@@ -253,16 +250,14 @@ void Engine::Impl::stall_failure(double advanced) const
   while (kept < shown && count(order[kept]) > 0 && 100 * count(order[kept]) >= count(order[0]))
     ++kept;
   order.resize(kept);
-  const Tallies &a = check_tallies, &b = tallies;
+  const Tallies change = tallies.since(check_tallies);
   std::ostringstream what;
   what << "the clock has stalled at " << time_text() << ": the last " << events_since_check
        << " events advanced it by " << advanced << " s, less than stall_time = " << stall_time
-       << " s; collisions since t = " << check_time
-       << " s: " << b.grain_collisions - a.grain_collisions << " grain-grain, "
-       << b.base_collisions - a.base_collisions << " base, "
-       << b.inner_collisions - a.inner_collisions << " inner wall, "
-       << b.outer_collisions - a.outer_collisions << " outer wall, "
-       << b.lid_collisions - a.lid_collisions << " lid; the grains colliding most:";
+       << " s; collisions since t = " << check_time << " s: " << change.grain.collisions
+       << " grain-grain, " << change.base.collisions << " base, " << change.inner.collisions
+       << " inner wall, " << change.outer.collisions << " outer wall, " << change.lid.collisions
+       << " lid; the grains colliding most:";
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
     const Grain &g = grains[i];

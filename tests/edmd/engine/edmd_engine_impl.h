@@ -44,6 +44,16 @@ namespace engine_internal {
   constexpr double kInputTolerance = 1e-10;
   // Largest depth (in sigma) by which the sine root search may miss a graze.
   constexpr double kGrazeTolerance = 1e-12;
+  // The largest distance (in sigma) from the outer wall of a grain sliding
+  // along it. Inelastic hard spheres collapse onto a concave wall: each
+  // impact shortens the next chord by e, and in the limit the grain slides
+  // along the wall in sustained contact, at constant angular velocity
+  // (frictionless). Chords of a least angle to the wall replace that
+  // limit: their rebound, set by the floor, is elastic (a chord ends at the
+  // normal speed it started with), so the sliding costs no energy, and a
+  // grain stays within this distance of the wall, against the ~1e5 chords
+  // per second the TC model would leave it (one per t_c).
+  constexpr double kSlidingSagitta = 1e-6;
   // Children of the calendar's top whose grains are prefetched at each event.
   constexpr int kPrefetchedChildren = 2;
 
@@ -176,6 +186,9 @@ struct Engine::Impl {
   double sigma = 0.0, sigma2 = 0.0, half_sigma = 0.0, mass = 0.0, gravity = 0.0, tc = 0.0;
   bool has_inner = false, has_lid = false;
   double inner_contact = 0.0, outer_contact = 0.0, lid_contact = kInf;    // centre radii/height
+  // The least sine of the angle between a grain's path leaving the outer
+  // wall and the wall (see kSlidingSagitta).
+  double outer_slide_sine = 0.0;
   double box[3] = {0.0, 0.0, 0.0}, inv_box[3] = {0.0, 0.0, 0.0};
   enum class BaseShape { Static, Pieces, Sine } base_shape = BaseShape::Static;
   double base_curvature_bound = 0.0;    // bound on |d2/dt2 (grain - base)|
@@ -493,10 +506,14 @@ struct Engine::Impl {
   double sine_base_time(const Motion &p, double t_start, double &speed) const;
   // Reflects the velocity component along the unit normal (nx, ny, nz)
   // pointing from the boundary into the domain, in the frame of a boundary
-  // moving at boundary_speed along that normal, leaving the grain separating
-  // at least at floor_speed. Returns the dissipated energy.
+  // moving at boundary_speed along that normal, with restitution e (1 when
+  // elastic), leaving the grain separating at least at floor_speed;
+  // records the collision in `tally`. Returns the dissipated energy.
   double reflect(Motion &p, double nx, double ny, double nz, double boundary_speed, double e,
-                 double floor_speed);
+                 bool elastic, double floor_speed, ContactTally &tally);
+  // Adds one impact (normal speeds before and after, > 0) to the statistics.
+  static void record_impact(ContactTally &tally, double effective_mass, double speed_before,
+                            double speed_after, double configured);
   void collide_boundary(int i, double t);
   // --- guards (edmd_engine_guards.cpp) --
 

@@ -72,6 +72,11 @@ void Engine::Impl::derive_constants()
   has_inner = cfg.geometry.has_inner();
   inner_contact = cfg.geometry.inner_radius() + half_sigma;
   outer_contact = cfg.geometry.outer_radius() - half_sigma;
+  // A grain sliding along the concave outer wall (docs/annulus_edmd.rst,
+  // "Grains sliding along the outer wall"): it leaves each impact at least
+  // at this angle to the wall, so its chords stay within
+  // kSlidingSagitta sigma of the wall and number v_t / (2 R alpha) per second.
+  outer_slide_sine = std::sqrt(2.0 * kSlidingSagitta * sigma / outer_contact);
   has_lid = std::isfinite(cfg.lid_height);
   lid_contact = cfg.lid_height - half_sigma;
   const BaseDrive &d = cfg.drive;

@@ -6,8 +6,10 @@
 #include "scene.h"
 #include "test_util.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sys/wait.h>
 
 namespace annulus::edmd::app::testing {
@@ -381,6 +383,22 @@ namespace {
   // Each is refused, naming the snapshot's line and the value.
   class BadSnapshotTest : public BadStateTest {
    protected:
+    // A tallies line of format 1 or 2: 8 counts (events, the collisions of
+    // each kind, cell crossings, TC-elastic), 7 energies.
+    static constexpr const char *kFormatTwoTallies =
+        "tallies 1000 300 40 5 6 0 600 7 0x1p-10 0x1p-12 0x1p-13 0 0x1p-14 0 0x1p-20";
+    // The lines of a format-3 snapshot as format 2 wrote them: the tallies
+    // line of kFormatTwoTallies, no window_tallies line.
+    static std::vector<std::string> as_format_two(std::vector<std::string> lines)
+    {
+      lines[0] = "annulus-edmd snapshot 2";
+      std::vector<std::string> out;
+      for (const std::string &line : lines) {
+        if (line.rfind("window_tallies ", 0) == 0) continue;
+        out.push_back(line.rfind("tallies ", 0) == 0 ? std::string(kFormatTwoTallies) : line);
+      }
+      return out;
+    }
     // The snapshot of the small scene at t = 0.03 s, its lines.
     std::vector<std::string> snapshot_lines()
     {
@@ -504,7 +522,7 @@ namespace {
   // and the log says what it cannot check.
   TEST_F(BadSnapshotTest, AFormatOneSnapshotIsStillRead)
   {
-    auto lines = snapshot_lines();
+    auto lines = as_format_two(snapshot_lines());
     lines[0] = "annulus-edmd snapshot 1";
     lines.erase(lines.begin() + 1);    // the grains line
     while (lines.back().rfind("0x", 0) != 0 && lines.back().rfind("-0x", 0) != 0) lines.pop_back();
@@ -512,6 +530,27 @@ namespace {
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("a snapshot of format 1: its grains are not checked"), std::string::npos)
         << r.out;
+  }
+
+  // Format 2 (tallies without the impact statistics): read; the
+  // statistics of the contacts lines start at the restart.
+  TEST_F(BadSnapshotTest, AFormatTwoSnapshotIsStillRead)
+  {
+    const auto lines = as_format_two(snapshot_lines());
+    ASSERT_EQ(lines[3], kFormatTwoTallies);
+    EXPECT_EQ(restart(lines).status, 0);
+    const ProgramResult r = run({scene_path, "-o", dir + "/second", "--restart",
+                                 dir + "/edited.snapshot", "--set", "run.averaging=0.02"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    // The collisions continue from the file's (40 at the base); the
+    // restitutions met are those of the impacts after the restart alone
+    // (the file's dissipation, made up, would give another value).
+    const std::string log = read_text(dir + "/second/log.edmd");
+    const std::size_t base = log.find("# contacts base: collisions ");
+    ASSERT_NE(base, std::string::npos) << log;
+    const std::string line = log.substr(base, log.find('\n', base) - base);
+    EXPECT_GT(std::stoul(line.substr(std::strlen("# contacts base: collisions "))), 40u) << line;
+    EXPECT_NE(line.find(" e_energy 0.91 e_collision 0.91"), std::string::npos) << line;
   }
 
   TEST_F(BadStateTest, AHugeAtomCountIsRefusedBeforeAllocating)

@@ -124,11 +124,15 @@ namespace {
     Snapshot s;
     s.time = 0.1 + 0.2;    // not a short decimal
     s.tallies.events = 123456789012345ULL;
-    s.tallies.grain_collisions = 7;
-    s.tallies.tc_elastic = 3;
-    s.tallies.lid_collisions = 1;
+    s.tallies.grain.collisions = 7;
+    s.tallies.grain.impacts = 6;
+    s.tallies.grain.tc_elastic = 3;
+    s.tallies.lid.collisions = 1;
     s.tallies.work_base = 1.0 / 3.0;
-    s.tallies.dissipated_outer = -2.0e-300;    // a restitution above 1 injects energy
+    s.tallies.outer.dissipated = -2.0e-300;    // a restitution above 1 injects energy
+    s.tallies.outer.restitution_excess = std::nextafter(0.5, 1.0);
+    s.tallies.base.impact_energy = 1e-9 / 7.0;
+    s.tallies.inner.rebound_energy = 5e-324;
     s.tallies.grain_virial = 1e-7;
     s.max_overlap_seen = 3e-13;
     for (int i = 0; i < 3; i++) {
@@ -172,6 +176,9 @@ namespace {
     w.current_block = {0.0, -0.0, 1e-300, 1.0 / 7.0};
     w.blocks = {{1, 2, 3, 4}, {0.1, 0.2, 0.3, -5e-324}, {0, 0, 0, 0}};
     w.sector_counts = {3, 0, 1, 2};
+    w.start_tallies.events = 99;
+    w.start_tallies.outer.grazes = 12;
+    w.start_tallies.inner.restitution_excess = -1.0 / 3.0;
     file.fields = w;
     write_snapshot(dir + "/s.snapshot", file);
     const SnapshotFile back = read_snapshot_file(dir + "/s.snapshot");
@@ -191,47 +198,49 @@ namespace {
     ASSERT_EQ(back.fields->blocks.size(), 3u);
     for (int b = 0; b < 3; b++) EXPECT_TRUE(bitwise(back.fields->blocks[b], w.blocks[b])) << b;
     EXPECT_TRUE(bitwise(back.fields->sector_counts, w.sector_counts));
+    EXPECT_EQ(std::memcmp(&back.fields->start_tallies, &w.start_tallies, sizeof(Tallies)), 0);
+  }
+
+  // The text of a snapshot file of `grains` grains, written in dir.
+  std::string snapshot_text(const std::string &dir, std::size_t grains)
+  {
+    Snapshot s;
+    s.particles.resize(grains);
+    write_snapshot(dir + "/s.snapshot", of_grains(s));
+    return read_text(dir + "/s.snapshot");
+  }
+
+  // Reading `cut_text` as a snapshot file fails: truncated, at line `line`.
+  void expect_truncated_at(const std::string &dir, const std::string &cut_text, int line)
+  {
+    write_text(dir + "/cut.snapshot", cut_text);
+    try {
+      read_snapshot(dir + "/cut.snapshot");
+      FAIL() << "a truncated snapshot was read";
+    } catch (const InputError &e) {
+      const std::string expected =
+          "cut.snapshot:" + std::to_string(line) + ": the snapshot is truncated";
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
   }
 
   // A snapshot is written whole: without its end line it was cut.
   TEST(Snapshot, AFileWithoutItsEndIsTruncated)
   {
     const auto dir = scratch_dir();
-    Snapshot s;
-    s.particles.resize(1);
-    write_snapshot(dir + "/s.snapshot", of_grains(s));
-    std::string text = read_text(dir + "/s.snapshot");
+    std::string text = snapshot_text(dir, 1);
     text.erase(text.rfind("end\n"));
-    write_text(dir + "/cut.snapshot", text);
-    try {
-      read_snapshot(dir + "/cut.snapshot");
-      FAIL() << "a truncated snapshot was read";
-    } catch (const InputError &e) {
-      EXPECT_NE(std::string(e.what()).find("cut.snapshot:8: the snapshot is truncated"),
-                std::string::npos)
-          << e.what();
-    }
+    expect_truncated_at(dir, text, 8);
   }
 
   TEST(Snapshot, TruncatedFileNamesTheMissingLine)
   {
     const auto dir = scratch_dir();
-    Snapshot s;
-    s.particles.resize(2);
-    write_snapshot(dir + "/s.snapshot", of_grains(s));
-    std::string text = read_text(dir + "/s.snapshot");
+    std::string text = snapshot_text(dir, 2);
     std::size_t cut = 0;    // after line 7, the first particle
     for (int line = 0; line < 7; line++) cut = text.find('\n', cut) + 1;
     text.erase(cut);
-    write_text(dir + "/cut.snapshot", text);
-    try {
-      read_snapshot(dir + "/cut.snapshot");
-      FAIL() << "a truncated snapshot was read";
-    } catch (const InputError &e) {
-      EXPECT_NE(std::string(e.what()).find("cut.snapshot:8: the snapshot is truncated"),
-                std::string::npos)
-          << e.what();
-    }
+    expect_truncated_at(dir, text, 8);
   }
 
 }    // namespace

@@ -38,7 +38,7 @@ namespace {
       differing +=
           std::memcmp(&x.state.particles[i], &y.state.particles[i], sizeof(ParticleState)) != 0;
     EXPECT_EQ(differing, 0u);
-    EXPECT_EQ(x.state.tallies.grain_collisions, y.state.tallies.grain_collisions);
+    EXPECT_EQ(x.state.tallies.grain.collisions, y.state.tallies.grain.collisions);
     EXPECT_EQ(std::memcmp(&x.state.tallies.work_base, &y.state.tallies.work_base, sizeof(double)),
               0);
   }

@@ -122,14 +122,18 @@ namespace {
     // Collisions and energies bitwise. Not the events: the engine rebuilds its
     // cell lists on a restart, which may count a few more cell crossings.
     const Tallies &a = whole.tallies, &b = continued.tallies;
-    for (auto count :
-         {&Tallies::grain_collisions, &Tallies::base_collisions, &Tallies::inner_collisions,
-          &Tallies::outer_collisions, &Tallies::lid_collisions, &Tallies::tc_elastic})
-      EXPECT_EQ(a.*count, b.*count);
-    for (auto energy : {&Tallies::work_base, &Tallies::dissipated_grain, &Tallies::dissipated_base,
-                        &Tallies::dissipated_inner, &Tallies::dissipated_outer,
-                        &Tallies::dissipated_lid, &Tallies::grain_virial})
-      EXPECT_EQ(std::memcmp(&(a.*energy), &(b.*energy), sizeof(double)), 0);
+    auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; };
+    for (const ContactKind &k : kContactKinds) {
+      const ContactTally &x = a.*k.tally, &y = b.*k.tally;
+      EXPECT_EQ(x.collisions, y.collisions) << k.name;
+      EXPECT_EQ(x.impacts, y.impacts) << k.name;
+      EXPECT_EQ(x.tc_elastic, y.tc_elastic) << k.name;
+      for (auto energy : {&ContactTally::dissipated, &ContactTally::impact_energy,
+                          &ContactTally::rebound_energy, &ContactTally::restitution_excess})
+        EXPECT_TRUE(same(x.*energy, y.*energy)) << k.name;
+    }
+    EXPECT_TRUE(same(a.work_base, b.work_base));
+    EXPECT_TRUE(same(a.grain_virial, b.grain_virial));
     EXPECT_EQ(whole.max_overlap_seen, continued.max_overlap_seen);
     ASSERT_EQ(whole.particles.size(), continued.particles.size());
     size_t differing = 0;

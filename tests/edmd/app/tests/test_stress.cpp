@@ -28,7 +28,8 @@ namespace {
     return text.find(part) != std::string::npos;
   }
 
-  // The log: every row complete, then the failure note and the end line.
+  // The log: every row complete, then the failure note, the contacts lines
+  // and the end line.
   void expect_valid_log_ending_with(const std::string &path, const std::string &note)
   {
     const auto log = lines_of(path);
@@ -42,7 +43,11 @@ namespace {
     }
     EXPECT_GE(rows, 2u);
     ASSERT_GE(log.size(), 2u);
-    const std::string &stopped = log[log.size() - 2];
+    // Between the failure note and the end line, the contacts lines alone.
+    std::size_t note_line = log.size() - 2;
+    while (note_line > 0 && log[note_line].rfind("# contacts ", 0) == 0) --note_line;
+    EXPECT_LT(note_line, log.size() - 2);
+    const std::string &stopped = log[note_line];
     EXPECT_EQ(stopped.rfind("# stopped: edmd engine: ", 0), 0u) << stopped;
     EXPECT_TRUE(contains(stopped, note)) << stopped;
     EXPECT_EQ(log.back().rfind("# end: ", 0), 0u) << log.back();

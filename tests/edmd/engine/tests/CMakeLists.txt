@@ -7,6 +7,7 @@ target_link_libraries(annulus_edmd_fixtures PUBLIC annulus_edmd)
 add_executable(test_edmd_engine
   test_boundaries.cpp
   test_bulk.cpp
+  test_contact_diagnostics.cpp
   test_scenes.cpp
   test_single_grain.cpp
   test_stress.cpp)

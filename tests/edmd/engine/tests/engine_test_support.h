@@ -53,8 +53,7 @@ inline double total_energy(const Engine &e)
 
 inline double total_dissipated(const Tallies &t)
 {
-  return t.dissipated_grain + t.dissipated_base + t.dissipated_inner + t.dissipated_outer +
-         t.dissipated_lid;
+  return t.dissipated();
 }
 
 // Granular temperature T = m <c_x^2> (the mean velocity is zero in the box).

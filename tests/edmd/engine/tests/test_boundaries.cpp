@@ -42,7 +42,7 @@ namespace {
     c.tc = 0.0;
     const double v0 = -0.3;
     Engine engine(c, {grain(9 * kSigma, 0.0, 2.0 * kSigma, 0.0, 0.0, v0)});
-    run_to_first(engine, [](const Tallies &t) { return t.base_collisions; });
+    run_to_first(engine, [](const Tallies &t) { return t.base.collisions; });
     const double before = v0 - kGravity * engine.time();
     const double after = engine.state_now()[0].vz;
     EXPECT_NEAR(after / -before, e, 1e-13 * e);
@@ -59,7 +59,7 @@ namespace {
     c.tc = 0.0;
     const double v0 = -0.3;
     Engine engine(c, {grain(9 * kSigma, 0.0, 2.0 * kSigma, 0.0, 0.0, v0)});
-    run_to_first(engine, [](const Tallies &t) { return t.base_collisions; });
+    run_to_first(engine, [](const Tallies &t) { return t.base.collisions; });
     const double vb = c.drive.velocity(engine.time());
     const double before = v0 - kGravity * engine.time();
     const double after = engine.state_now()[0].vz;
@@ -81,7 +81,7 @@ namespace {
     const double r0 = 9 * kSigma;
     {
       Engine engine(c, {grain(r0 * s, r0 * s, 2 * kSigma, -v * s, -v * s, 0.0)});
-      run_to_first(engine, [](const Tallies &t) { return t.inner_collisions; });
+      run_to_first(engine, [](const Tallies &t) { return t.inner.collisions; });
       const ParticleState p = engine.state_now()[0];
       EXPECT_NEAR((p.vx * s + p.vy * s) / v, e, 1e-13 * e);
       EXPECT_NEAR(std::fabs(p.vx * s - p.vy * s), 0.0, 1e-15);
@@ -89,14 +89,14 @@ namespace {
     }
     {
       Engine engine(c, {grain(0.0, r0, 2 * kSigma, 0.0, v, 0.0)});
-      run_to_first(engine, [](const Tallies &t) { return t.outer_collisions; });
+      run_to_first(engine, [](const Tallies &t) { return t.outer.collisions; });
       const ParticleState p = engine.state_now()[0];
       EXPECT_NEAR(-p.vy / v, e, 1e-13 * e);
       EXPECT_NEAR(p.y, c.geometry.outer_radius() - 0.5 * kSigma, 1e-15);
     }
     {
       Engine engine(c, {grain(r0, 0.0, 2 * kSigma, 0.0, 0.0, v)});
-      run_to_first(engine, [](const Tallies &t) { return t.lid_collisions; });
+      run_to_first(engine, [](const Tallies &t) { return t.lid.collisions; });
       const ParticleState p = engine.state_now()[0];
       EXPECT_NEAR(-p.vz / v, e, 1e-13 * e);
       EXPECT_NEAR(p.z, c.lid_height - 0.5 * kSigma, 1e-15);
@@ -119,8 +119,49 @@ namespace {
       ASSERT_LE(std::hypot(p.x, p.y), c.geometry.outer_radius() - 0.5 * kSigma + 1e-12 * kSigma)
           << "t = " << engine.time();
     }
-    EXPECT_GT(engine.tallies().outer_collisions, 100u);
+    EXPECT_GT(engine.tallies().outer.collisions, 100u);
     EXPECT_LT(engine.max_overlap_seen(), 1e-12);
+  }
+
+  // A grain meeting the outer wall at a small angle, no gravity, TC off,
+  // e_ow = 0.2: each impact flattens the next chord five-fold until the floor
+  // of the sliding chords (docs/annulus_edmd.rst, "Grains sliding along the
+  // outer wall"): sin(alpha) = sqrt(2 delta / R_c), delta = 1e-6 sigma. From
+  // then on the grain slides: it stays within delta of the wall, keeps its
+  // energy (a chord ends at the normal speed it started with), and makes
+  // v / (2 R_c alpha) chords per second.
+  TEST(OuterWall, SlidingGrainKeepsItsEnergyOnChordsOfTheLeastAngle)
+  {
+    EngineConfig c = reference_annulus(1.0, 0.2);
+    c.gravity = 0.0;
+    c.drive = BaseDrive(DriveShape::Sawtooth, 0.0, 50.0);
+    c.tc = 0.0;
+    const double contact = c.geometry.outer_radius() - 0.5 * kSigma;
+    const double v = 0.3, angle = 0.05;    // speed (m/s), angle of the path to the wall
+    // At (contact - 1e-3 sigma, 0), heading out along +y at `angle` to the wall.
+    Engine engine(c, {grain(contact - 1e-3 * kSigma, 0.0, 2 * kSigma, v * std::sin(angle),
+                            v * std::cos(angle), 0.0)});
+    engine.run_until(0.05);    // ~ 2 turns: collapsed onto the wall
+    const double energy = engine.kinetic_energy();
+    const std::uint64_t chords0 = engine.tallies().outer.collisions;
+    const double t0 = engine.time(), duration = 0.1;
+    double deepest = 0.0;
+    for (int k = 1; k <= 100; ++k) {
+      engine.run_until(t0 + duration * k / 100.0);
+      const ParticleState p = engine.state_now()[0];
+      const double r = std::hypot(p.x, p.y);
+      ASSERT_LE(r, contact + 1e-12 * kSigma) << "t = " << engine.time();
+      deepest = std::max(deepest, contact - r);
+    }
+    const double sine = std::sqrt(2.0 * 1e-6 * kSigma / contact);
+    EXPECT_LE(deepest, 1.0e-6 * kSigma * (1.0 + 1e-3));
+    EXPECT_GT(deepest, 0.5e-6 * kSigma);
+    // Energy kept to rounding over ~600 chords.
+    EXPECT_NEAR(engine.kinetic_energy() / energy, 1.0, 1e-12);
+    const double chords = static_cast<double>(engine.tallies().outer.collisions - chords0);
+    const double expected = duration * v / (2.0 * contact * std::asin(sine));
+    EXPECT_NEAR(chords / expected, 1.0, 0.01) << chords << " chords, " << expected << " expected";
+    EXPECT_GT(engine.tallies().outer.grazes, 0.9 * engine.tallies().outer.collisions);
   }
 
   INSTANTIATE_TEST_SUITE_P(Restitutions, BoundaryRestitution,
@@ -142,8 +183,8 @@ namespace {
     const double duration = 2.0;
     ASSERT_TRUE(engine.run_until(duration, 2000000));
     const Tallies &t = engine.tallies();
-    EXPECT_GT(t.tc_elastic, 0u);
-    EXPECT_LE(t.base_collisions, duration / (c.e_base * c.tc) + 100);
+    EXPECT_GT(t.tc_elastic(), 0u);
+    EXPECT_LE(t.base.collisions, duration / (c.e_base * c.tc) + 100);
     EXPECT_GT(engine.state_now()[0].z, 0.5 * kSigma - 1e-12);
 
     // Without it the same run collapses: the clock stalls, which the engine

@@ -12,9 +12,9 @@ namespace {
   void run_collisions(Engine &engine, double collisions_per_grain)
   {
     const std::uint64_t target =
-        engine.tallies().grain_collisions +
+        engine.tallies().grain.collisions +
         static_cast<std::uint64_t>(0.5 * collisions_per_grain * engine.size());
-    while (engine.tallies().grain_collisions < target) engine.run_until(kInf, 100000);
+    while (engine.tallies().grain.collisions < target) engine.run_until(kInf, 100000);
   }
 
   struct ContactValue {
@@ -38,7 +38,7 @@ namespace {
     const double elapsed = engine.time() - t_a;
     const double size = static_cast<double>(engine.size());
     const double temperature = box_temperature(engine);
-    const double rate = 2.0 * (b.grain_collisions - a.grain_collisions) / (size * elapsed);
+    const double rate = 2.0 * (b.grain.collisions - a.grain.collisions) / (size * elapsed);
     const double z_minus_1 =
         (b.grain_virial - a.grain_virial) / (3.0 * size * temperature * elapsed);
     return {rate / (4.0 * n * std::sqrt(kPi * temperature)), z_minus_1 / (4.0 * phi)};
@@ -82,7 +82,7 @@ namespace {
     inelastic.e_grain = e;
     Engine engine(inelastic, elastic.snapshot());
     const double t_start = engine.time(), temperature0 = box_temperature(engine);
-    const std::uint64_t collisions0 = engine.tallies().grain_collisions;
+    const std::uint64_t collisions0 = engine.tallies().grain.collisions;
     const double t0 = 3.0 / (2.0 * (1.0 - e * e) * n * carnahan_starling_chi(phi) *
                              std::sqrt(kPi * temperature0));
     for (int k = 1; k <= 8; ++k) {
@@ -91,7 +91,7 @@ namespace {
       const double temperature = box_temperature(engine);
       const double haff = temperature0 / std::pow(1.0 + elapsed / t0, 2);
       EXPECT_NEAR(temperature / haff, 1.0, 0.03) << "t/t0 = " << elapsed / t0;
-      const double per_grain = 2.0 * (engine.tallies().grain_collisions - collisions0) /
+      const double per_grain = 2.0 * (engine.tallies().grain.collisions - collisions0) /
                                static_cast<double>(engine.size());
       EXPECT_NEAR(temperature / (temperature0 * std::exp(-(1.0 - e * e) * per_grain / 3.0)), 1.0,
                   0.03)

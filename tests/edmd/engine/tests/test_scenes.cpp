@@ -26,8 +26,8 @@ namespace {
       EXPECT_NEAR(total_energy(engine) / e0, 1.0, 1e-10);
     }
     EXPECT_EQ(engine.tallies().events, 1000000u);
-    EXPECT_GT(engine.tallies().grain_collisions, 100000u);
-    EXPECT_GT(engine.tallies().base_collisions, 10000u);
+    EXPECT_GT(engine.tallies().grain.collisions, 100000u);
+    EXPECT_GT(engine.tallies().base.collisions, 10000u);
     EXPECT_EQ(engine.tallies().work_base, 0.0);
     EXPECT_LT(engine.max_overlap_seen(), 1e-9);
     EXPECT_GT(min_gap(c, engine.state_now(), engine.time()), -1e-9);
@@ -48,9 +48,9 @@ namespace {
       EXPECT_NEAR((total_energy(engine) - e0 - (t.work_base - total_dissipated(t))) / scale, 0.0,
                   1e-11);
       EXPECT_GT(t.work_base, 0.0);
-      EXPECT_LT(t.dissipated_outer, 0.0);    // injected
-      EXPECT_GT(t.dissipated_inner, 0.0);
-      EXPECT_GT(t.dissipated_grain, 0.0);
+      EXPECT_LT(t.outer.dissipated, 0.0);    // injected
+      EXPECT_GT(t.inner.dissipated, 0.0);
+      EXPECT_GT(t.grain.dissipated, 0.0);
     }
   }
 
@@ -64,7 +64,7 @@ namespace {
       EXPECT_GT(min_gap(c, engine.state_now(), engine.time()), -1e-9);
     }
     EXPECT_LT(engine.max_overlap_seen(), 1e-9);
-    EXPECT_GT(engine.tallies().grain_collisions, 20000u);
+    EXPECT_GT(engine.tallies().grain.collisions, 20000u);
   }
 
   TEST(Annulus, NoOverlapsMonolayer)
@@ -107,7 +107,7 @@ namespace {
       EXPECT_NO_THROW(engine.check()) << "chunk " << chunk;
     }
     EXPECT_LT(engine.max_overlap_seen(), 1e-10);
-    EXPECT_GT(engine.tallies().tc_elastic, 0u);
+    EXPECT_GT(engine.tallies().tc_elastic(), 0u);
   }
 
   void expect_identical(const Engine &a, const Engine &b)
@@ -128,13 +128,13 @@ namespace {
     const Tallies &ta = a.tallies(), &tb = b.tallies();
     EXPECT_EQ(ta.events, tb.events);
     EXPECT_EQ(ta.cell_crossings, tb.cell_crossings);
-    EXPECT_EQ(ta.grain_collisions, tb.grain_collisions);
-    EXPECT_EQ(ta.base_collisions, tb.base_collisions);
-    EXPECT_EQ(ta.inner_collisions, tb.inner_collisions);
-    EXPECT_EQ(ta.outer_collisions, tb.outer_collisions);
-    EXPECT_EQ(ta.tc_elastic, tb.tc_elastic);
+    EXPECT_EQ(ta.grain.collisions, tb.grain.collisions);
+    EXPECT_EQ(ta.base.collisions, tb.base.collisions);
+    EXPECT_EQ(ta.inner.collisions, tb.inner.collisions);
+    EXPECT_EQ(ta.outer.collisions, tb.outer.collisions);
+    EXPECT_EQ(ta.tc_elastic(), tb.tc_elastic());
     EXPECT_EQ(ta.work_base, tb.work_base);
-    EXPECT_EQ(ta.dissipated_grain, tb.dissipated_grain);
+    EXPECT_EQ(ta.grain.dissipated, tb.grain.dissipated);
     EXPECT_EQ(a.max_overlap_seen(), b.max_overlap_seen());
   }
 
@@ -170,7 +170,7 @@ namespace {
     Engine restarted(c, snapshot);
     restarted.run_until(0.3);
     expect_identical(original, restarted);
-    EXPECT_GT(original.tallies().lid_collisions, 0u);
+    EXPECT_GT(original.tallies().lid.collisions, 0u);
   }
 
   INSTANTIATE_TEST_SUITE_P(Drives, RestartDrives,

@@ -14,11 +14,11 @@ namespace {
   std::vector<Impact> next_impacts(Engine &engine, int count)
   {
     std::vector<Impact> out;
-    std::uint64_t seen = engine.tallies().base_collisions;
+    std::uint64_t seen = engine.tallies().base.collisions;
     while (static_cast<int>(out.size()) < count) {
       if (engine.run_until(kInf, 1)) break;    // no event left
-      if (engine.tallies().base_collisions != seen) {
-        seen = engine.tallies().base_collisions;
+      if (engine.tallies().base.collisions != seen) {
+        seen = engine.tallies().base.collisions;
         out.push_back({engine.time(), engine.state_now()[0].vz});
       }
     }
@@ -124,8 +124,8 @@ namespace {
     int impacts = 0;
     while (impacts < 300) {
       ASSERT_FALSE(engine.run_until(kInf, 1));
-      if (engine.tallies().base_collisions == seen) continue;
-      seen = engine.tallies().base_collisions;
+      if (engine.tallies().base.collisions == seen) continue;
+      seen = engine.tallies().base.collisions;
       ++impacts;
       const double t = engine.time();
       const ParticleState p = engine.state_now()[0];
@@ -181,8 +181,8 @@ namespace {
     std::uint64_t seen = 0;
     while (a.size() < 100) {
       ASSERT_FALSE(engine.run_until(kInf, 1));
-      if (engine.tallies().base_collisions == seen) continue;
-      seen = engine.tallies().base_collisions;
+      if (engine.tallies().base.collisions == seen) continue;
+      seen = engine.tallies().base.collisions;
       const double t = engine.time();
       const ParticleState p = engine.state_now()[0];
       a.push_back({t, p.vz});

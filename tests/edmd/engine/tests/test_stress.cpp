@@ -109,7 +109,7 @@ namespace {
     std::string failure;
     EXPECT_TRUE(run_checked(engine, 4, 500000, &failure)) << failure;
     EXPECT_GT(engine.time(), 0.05);
-    EXPECT_GT(engine.tallies().tc_elastic, 0u);
+    EXPECT_GT(engine.tallies().tc_elastic(), 0u);
     expect_consistent(engine);
   }
 
@@ -177,10 +177,10 @@ namespace {
     expect_consistent(engine);
     const Tallies &t = engine.tallies();
     if (r.outer > 1.0) {
-      EXPECT_LT(t.dissipated_outer, 0.0);
+      EXPECT_LT(t.outer.dissipated, 0.0);
     }
     if (r.base > 1.0) {
-      EXPECT_LT(t.dissipated_base, 0.0);
+      EXPECT_LT(t.base.dissipated, 0.0);
     }
     EXPECT_TRUE(std::isfinite(engine.kinetic_energy()));
   }
@@ -226,7 +226,7 @@ namespace {
     p.vx = 0.3;
     Engine engine(c, {p});
     EXPECT_THROW(engine.run_until(kInf, 100), RunFailure);
-    EXPECT_EQ(engine.tallies().outer_collisions, 1u);
+    EXPECT_EQ(engine.tallies().outer.collisions, 1u);
     const ParticleState s = engine.state_now()[0];
     EXPECT_TRUE(std::isfinite(s.vx) && std::isfinite(s.x));
   }
@@ -257,7 +257,7 @@ namespace {
     Engine engine(c, bed(c, 2500));
     std::string failure;
     EXPECT_TRUE(run_checked(engine, 4, 500000, &failure)) << failure;
-    EXPECT_GT(engine.tallies().lid_collisions, 1000u);
+    EXPECT_GT(engine.tallies().lid.collisions, 1000u);
     expect_consistent(engine);
   }
 
@@ -274,7 +274,7 @@ namespace {
     std::string failure;
     EXPECT_TRUE(run_checked(engine, 4, 500000, &failure)) << failure;
     EXPECT_LT(engine.max_overlap_seen(), 1e-12);
-    EXPECT_GT(engine.tallies().grain_collisions, 100000u);
+    EXPECT_GT(engine.tallies().grain.collisions, 100000u);
   }
 
 }    // namespace
