@@ -724,6 +724,243 @@ std::vector<ParticleState> initial_state(const Scene &scene)
   return data.particles;
 }
 
+namespace {
+
+  // A scene without a speed scale of its own (a box, or an annulus without
+  // gravity and drive, of grains from a file) takes the initial state's.
+  void check_end_time_against_state(const Scene &scene, const Engine &engine)
+  {
+    if (scene_speed_scale(scene) > 0.0) return;
+    double sum = 0.0;
+    const auto now = engine.state_now();
+    for (const auto &p : now) sum += p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
+    const std::string problem = end_time_problem(
+        scene, std::sqrt(sum / static_cast<double>(now.size())), "the initial grains' rms speed");
+    if (!problem.empty()) throw InputError(problem);
+  }
+
+  // The log's notes on a restart; continues the snapshot's averaging window
+  // in fields when it can, or starts a new one at the restart.
+  std::vector<std::string> restart_notes(const Scene &scene, const RunOptions &options,
+                                         const SnapshotFile &restart, const Engine &engine,
+                                         std::optional<FieldSampler> &fields)
+  {
+    std::vector<std::string> notes;
+    if (options.restart.empty()) return notes;
+    const double t_start = engine.time();
+    notes.push_back(
+        "restart: from " + options.restart + " at t = " + format_number(t_start) + " s" +
+        (restart.has_grains ? ""
+                            : " (a snapshot of format 1: its grains are not checked against the "
+                              "scene's, and it carries no fields)"));
+    if (!fields) return notes;
+    std::string why = "the snapshot carries no averaging window";
+    if (restart.fields) why = fields->restore(*restart.fields, options.restart);
+    if (!why.empty() && t_start > scene.run.equilibration) {
+      fields->start_window(t_start, engine.tallies());
+      notes.push_back("fields: a new averaging window starts at the restart, t = " +
+                      format_number(t_start) + " s: " + why);
+    } else if (why.empty()) {
+      notes.push_back("fields: the averaging window continues, " +
+                      std::to_string(fields->samples()) + " samples so far");
+    }
+    return notes;
+  }
+
+  // What a failed run leaves valid, for its error message.
+  std::string kept_files(bool equilibrated_written, double snapshot_at)
+  {
+    std::vector<std::string> kept{"the log"};
+    if (equilibrated_written) kept.push_back("the equilibrated data file");
+    if (!std::isnan(snapshot_at))
+      kept.push_back("the periodic snapshot of t = " + format_number(snapshot_at) + " s");
+    std::string files = kept[0];
+    for (std::size_t i = 1; i < kept.size(); i++)
+      files += (i + 1 == kept.size() ? " and " : ", ") + kept[i];
+    return files + " written so far " + (kept.size() > 1 ? "stay" : "stays") + " valid";
+  }
+
+  // The run from its start to its end: the engine advanced from one due
+  // output to the next (samples, log rows, snapshots, the end of the
+  // equilibration), each written when due.
+  class ScheduledRun {
+   public:
+    ScheduledRun(const Scene &scene, const RunOptions &options, Engine &engine,
+                 std::optional<FieldSampler> &fields, RunLog &log, std::ostream &err) :
+        scene_(scene),
+        o_(scene.output), engine_(engine), fields_(fields), log_(log), t_start_(engine.time()),
+        t_end_(scene.run.end_time()), t_eq_(scene.run.equilibration),
+        samples_(t_eq_, scene.run.sample_interval, fields ? fields->count() : 0, t_end_),
+        logs_(0.0, o_.log_interval, static_cast<long long>(std::ceil(t_end_ / o_.log_interval)),
+              t_end_),
+        snapshots_(0.0, o_.snapshot_interval,
+                   o_.snapshot_interval > 0.0
+                       ? static_cast<long long>(std::ceil(t_end_ / o_.snapshot_interval))
+                       : 0,
+                   t_end_),
+        equilibrated_pending_(!o_.equilibrated_data_file.empty() && t_eq_ >= t_start_),
+        // The window's collision tallies start at the end of the
+        // equilibration (a window continued from a snapshot carries its own).
+        window_start_pending_(fields && fields->samples() == 0 && t_eq_ >= t_start_),
+        logged_at_(t_start_), progress_(options.progress ? &err : nullptr, t_start_, t_end_),
+        events_at_start_(engine.tallies().events)
+    {
+      if (fields_ && fields_->samples() > 0)
+        samples_.start_at(fields_->samples() + 1);    // the continued window's next sample
+      else
+        samples_.skip_through(t_start_);
+      logs_.skip_through(t_start_);
+      snapshots_.skip_through(t_start_);
+    }
+
+    // A failed guard (RunFailure: collapse, a grain beyond a wall, a runaway
+    // speed, ...) ends the run with a last log row and a note; the files
+    // written until then stay valid, the final ones are not written.
+    void run()
+    {
+      log_.columns();
+      log_.row(engine_);
+      try {
+        for (double t = t_start_; t < t_end_ || equilibrated_pending_;) {
+          if (signals_.received()) stop_on_signal();
+          t = advance(t, next_stop());
+          write_due(t);
+          progress_.update(t);
+        }
+        engine_.check();
+      } catch (const RunFailure &failure) {
+        progress_.clear();
+        log_.row(engine_);
+        log_.comment(std::string("stopped: ") + failure.what());
+        write_end_notes(log_, engine_);
+        const bool equilibrated_written =
+            !equilibrated_pending_ && !o_.equilibrated_data_file.empty();
+        throw std::runtime_error(std::string(failure.what()) + "; the run stopped there: " +
+                                 kept_files(equilibrated_written, snapshot_at_) +
+                                 "; no field, data or snapshot file was written at the end");
+      }
+      progress_.clear();
+      if (logged_at_ != t_end_) log_.row(engine_);
+    }
+
+    void write_state()
+    {
+      SnapshotFile file;
+      file.state = engine_.snapshot();
+      file.has_grains = true;
+      file.domain = scene_.engine.domain;
+      file.diameter = scene_.engine.diameter;
+      file.mass = scene_.engine.mass;
+      if (fields_) file.fields = fields_->state();
+      write_output(scene_, "output.snapshot", [&] { write_snapshot(o_.snapshot, file); });
+    }
+
+   private:
+    double next_stop() const
+    {
+      double stop = t_end_;
+      if (samples_.pending()) stop = std::min(stop, samples_.time());
+      if (logs_.pending()) stop = std::min(stop, logs_.time());
+      if (snapshots_.pending()) stop = std::min(stop, snapshots_.time());
+      if (equilibrated_pending_ || window_start_pending_) stop = std::min(stop, t_eq_);
+      return stop;
+    }
+
+    // In chunks of events, to see a signal soon; the engine's trajectory
+    // does not depend on where it pauses. Returns the time reached.
+    double advance(double t, double stop)
+    {
+      while (stop > t) {
+        std::uint64_t budget = UINT64_MAX;
+        if (scene_.run.max_events) {
+          const std::uint64_t used = engine_.tallies().events - events_at_start_;
+          budget = used < scene_.run.max_events ? scene_.run.max_events - used : 0;
+        }
+        const std::uint64_t chunk = std::min(budget, kEventsPerChunk);
+        if (engine_.run_until(stop, chunk)) return stop;
+        if (chunk == budget) {
+          progress_.clear();
+          if (!o_.snapshot.empty()) write_state();
+          throw std::runtime_error(
+              "run.max_events (" + std::to_string(scene_.run.max_events) +
+              ") reached at t = " + format_number(engine_.time()) + " s" +
+              (o_.snapshot.empty() ? "" : "; snapshot written to " + o_.snapshot));
+        }
+        if (signals_.received()) stop_on_signal();
+      }
+      return t;
+    }
+
+    void write_due(double t)
+    {
+      if (window_start_pending_ && t == t_eq_) {
+        fields_->start_window(t, engine_.tallies());
+        window_start_pending_ = false;
+      }
+      if (samples_.pending() && samples_.time() == t) {
+        fields_->sample(engine_);
+        samples_.advance();
+      }
+      if (logs_.pending() && logs_.time() == t) {
+        if (t != logged_at_) {
+          progress_.clear();
+          engine_.check();
+          log_.row(engine_);
+        }
+        logged_at_ = t;
+        logs_.advance();
+      }
+      if (equilibrated_pending_ && t == t_eq_) {
+        write_output(scene_, "output.equilibrated_data_file", [&] {
+          write_data_file(o_.equilibrated_data_file, scene_.engine, engine_.state_now(), t);
+        });
+        equilibrated_pending_ = false;
+      }
+      if (snapshots_.pending() && snapshots_.time() == t) {
+        if (t < t_end_) {    // the end's snapshot is the final one
+          write_state();
+          snapshot_at_ = t;
+        }
+        snapshots_.advance();
+      }
+    }
+
+    // SIGTERM or SIGINT: a last row, the snapshot, the notes, and the error
+    // that says where to continue from (issue 15, item 6).
+    [[noreturn]] void stop_on_signal()
+    {
+      const int signal = signals_.received();
+      progress_.clear();
+      log_.row(engine_);
+      const std::string at = "at t = " + format_number(engine_.time()) + " s";
+      std::string next = "; output.snapshot is none: no snapshot was written";
+      if (!o_.snapshot.empty()) {
+        write_state();
+        next = "; the snapshot " + at + " was written to " + o_.snapshot +
+               ": continue with --restart " + o_.snapshot + " and another --output-dir";
+      }
+      log_.comment(std::string("stopped: ") + signal_name(signal) + " " + at + next);
+      write_end_notes(log_, engine_);
+      throw Interrupted(std::string("stopped by ") + signal_name(signal) + " " + at + next, signal);
+    }
+
+    const Scene &scene_;
+    const OutputSettings &o_;
+    Engine &engine_;
+    std::optional<FieldSampler> &fields_;
+    RunLog &log_;
+    const StopSignals signals_;
+    const double t_start_, t_end_, t_eq_;
+    Series samples_, logs_, snapshots_;
+    bool equilibrated_pending_, window_start_pending_;
+    double logged_at_;
+    double snapshot_at_ = NAN;    // time of the last periodic snapshot written
+    Progress progress_;
+    const std::uint64_t events_at_start_;
+  };
+
+}    // namespace
+
 void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out, std::ostream &err)
 {
   const OutputSettings &o = scene.output;
@@ -732,41 +969,10 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   check_outputs(scene, options, false);
   SnapshotFile restart;
   const std::unique_ptr<Engine> engine = make_engine(scene, options, restart);
-  // A scene without a speed scale of its own (a box, or an annulus without
-  // gravity and drive, of grains from a file): the initial state's.
-  if (!(scene_speed_scale(scene) > 0.0)) {
-    double sum = 0.0;
-    const auto now = engine->state_now();
-    for (const auto &p : now) sum += p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
-    const std::string problem = end_time_problem(
-        scene, std::sqrt(sum / static_cast<double>(now.size())), "the initial grains' rms speed");
-    if (!problem.empty()) throw InputError(problem);
-  }
-  const double t_start = engine->time(), t_end = scene.run.end_time();
-  const double t_eq = scene.run.equilibration;
-
+  check_end_time_against_state(scene, *engine);
   std::optional<FieldSampler> fields;
-  std::vector<std::string> notes;    // the log's notes on the restart
   if (!o.fields.empty() && scene.run.averaging > 0.0) fields.emplace(scene);
-  if (!options.restart.empty()) {
-    notes.push_back(
-        "restart: from " + options.restart + " at t = " + format_number(t_start) + " s" +
-        (restart.has_grains ? ""
-                            : " (a snapshot of format 1: its grains are not checked against the "
-                              "scene's, and it carries no fields)"));
-    if (fields) {
-      std::string why = "the snapshot carries no averaging window";
-      if (restart.fields) why = fields->restore(*restart.fields, options.restart);
-      if (!why.empty() && t_start > t_eq) {
-        fields->start_window(t_start, engine->tallies());
-        notes.push_back("fields: a new averaging window starts at the restart, t = " +
-                        format_number(t_start) + " s: " + why);
-      } else if (why.empty()) {
-        notes.push_back("fields: the averaging window continues, " +
-                        std::to_string(fields->samples()) + " samples so far");
-      }
-    }
-  }
+  const std::vector<std::string> notes = restart_notes(scene, options, restart, *engine, fields);
   if (options.check_only) {
     RunLog summary("", &out);
     describe_scene(summary, scene, *engine);
@@ -777,161 +983,21 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   }
   check_outputs(scene, options, true);
 
-  const StopSignals signals;
   RunLog log(o.log, options.echo ? &out : nullptr, [&](const std::string &what) {
     return scene.key_message("output.log", "could not be written: " + what);
   });
   describe_scene(log, scene, *engine);
   for (const auto &note : notes) log.comment(note);
   if (fields) log.comment(fields->describe());
-
-  Series samples(t_eq, scene.run.sample_interval, fields ? fields->count() : 0, t_end);
-  if (fields && fields->samples() > 0)
-    samples.start_at(fields->samples() + 1);    // the continued window's next sample
-  else
-    samples.skip_through(t_start);
-  Series logs(0.0, o.log_interval, static_cast<long long>(std::ceil(t_end / o.log_interval)),
-              t_end);
-  logs.skip_through(t_start);
-  Series snapshots(0.0, o.snapshot_interval,
-                   o.snapshot_interval > 0.0
-                       ? static_cast<long long>(std::ceil(t_end / o.snapshot_interval))
-                       : 0,
-                   t_end);
-  snapshots.skip_through(t_start);
-  bool equilibrated_pending = !o.equilibrated_data_file.empty() && t_eq >= t_start;
-  // The window's collision tallies start at the end of the equilibration
-  // (a window continued from a snapshot carries its own).
-  bool window_start_pending = fields && fields->samples() == 0 && t_eq >= t_start;
-  double snapshot_at = NAN;    // time of the last periodic snapshot written
-
-  auto write_state = [&]() {
-    SnapshotFile file;
-    file.state = engine->snapshot();
-    file.has_grains = true;
-    file.domain = scene.engine.domain;
-    file.diameter = scene.engine.diameter;
-    file.mass = scene.engine.mass;
-    if (fields) file.fields = fields->state();
-    write_output(scene, "output.snapshot", [&] { write_snapshot(o.snapshot, file); });
-  };
-
-  log.columns();
-  log.row(*engine);
-  double logged_at = t_start;
-  Progress progress(options.progress ? &err : nullptr, t_start, t_end);
-  const std::uint64_t events_at_start = engine->tallies().events;
-
-  // SIGTERM or SIGINT: a last row, the snapshot, the notes, and the error
-  // that says where to continue from (issue 15, item 6).
-  auto stop_on_signal = [&]() {
-    const int signal = signals.received();
-    progress.clear();
-    log.row(*engine);
-    const std::string at = "at t = " + format_number(engine->time()) + " s";
-    std::string next = "; output.snapshot is none: no snapshot was written";
-    if (!o.snapshot.empty()) {
-      write_state();
-      next = "; the snapshot " + at + " was written to " + o.snapshot +
-             ": continue with --restart " + o.snapshot + " and another --output-dir";
-    }
-    log.comment(std::string("stopped: ") + signal_name(signal) + " " + at + next);
-    write_end_notes(log, *engine);
-    throw Interrupted(std::string("stopped by ") + signal_name(signal) + " " + at + next, signal);
-  };
-
-  // A failed guard (RunFailure: collapse, a grain beyond a wall, a runaway
-  // speed, ...) ends the run with a last log row and a note; the files
-  // written until then stay valid, the final ones are not written.
-  try {
-    for (double t = t_start; t < t_end || equilibrated_pending;) {
-      if (signals.received()) stop_on_signal();
-      double stop = t_end;
-      if (samples.pending()) stop = std::min(stop, samples.time());
-      if (logs.pending()) stop = std::min(stop, logs.time());
-      if (snapshots.pending()) stop = std::min(stop, snapshots.time());
-      if (equilibrated_pending || window_start_pending) stop = std::min(stop, t_eq);
-      // In chunks of events, to see a signal soon; the engine's trajectory
-      // does not depend on where it pauses.
-      while (stop > t) {
-        std::uint64_t budget = UINT64_MAX;
-        if (scene.run.max_events) {
-          const std::uint64_t used = engine->tallies().events - events_at_start;
-          budget = used < scene.run.max_events ? scene.run.max_events - used : 0;
-        }
-        const std::uint64_t chunk = std::min(budget, kEventsPerChunk);
-        if (engine->run_until(stop, chunk)) {
-          t = stop;
-          break;
-        }
-        if (chunk == budget) {
-          progress.clear();
-          if (!o.snapshot.empty()) write_state();
-          throw std::runtime_error(
-              "run.max_events (" + std::to_string(scene.run.max_events) +
-              ") reached at t = " + format_number(engine->time()) + " s" +
-              (o.snapshot.empty() ? "" : "; snapshot written to " + o.snapshot));
-        }
-        if (signals.received()) stop_on_signal();
-      }
-      if (window_start_pending && t == t_eq) {
-        fields->start_window(t, engine->tallies());
-        window_start_pending = false;
-      }
-      if (samples.pending() && samples.time() == t) {
-        fields->sample(*engine);
-        samples.advance();
-      }
-      if (logs.pending() && logs.time() == t) {
-        if (t != logged_at) {
-          progress.clear();
-          engine->check();
-          log.row(*engine);
-        }
-        logged_at = t;
-        logs.advance();
-      }
-      if (equilibrated_pending && t == t_eq) {
-        write_output(scene, "output.equilibrated_data_file", [&] {
-          write_data_file(o.equilibrated_data_file, scene.engine, engine->state_now(), t);
-        });
-        equilibrated_pending = false;
-      }
-      if (snapshots.pending() && snapshots.time() == t) {
-        if (t < t_end) {    // the end's snapshot is the final one
-          write_state();
-          snapshot_at = t;
-        }
-        snapshots.advance();
-      }
-      progress.update(t);
-    }
-    engine->check();
-  } catch (const RunFailure &failure) {
-    progress.clear();
-    log.row(*engine);
-    log.comment(std::string("stopped: ") + failure.what());
-    write_end_notes(log, *engine);
-    const bool equilibrated_written = !equilibrated_pending && !o.equilibrated_data_file.empty();
-    std::vector<std::string> kept{"the log"};
-    if (equilibrated_written) kept.push_back("the equilibrated data file");
-    if (!std::isnan(snapshot_at))
-      kept.push_back("the periodic snapshot of t = " + format_number(snapshot_at) + " s");
-    std::string files = kept[0];
-    for (std::size_t i = 1; i < kept.size(); i++)
-      files += (i + 1 == kept.size() ? " and " : ", ") + kept[i];
-    throw std::runtime_error(std::string(failure.what()) + "; the run stopped there: " + files +
-                             " written so far " + (kept.size() > 1 ? "stay" : "stays") +
-                             " valid; no field, data or snapshot file was written at the end");
-  }
-  progress.clear();
-  if (logged_at != t_end) log.row(*engine);
+  ScheduledRun run(scene, options, *engine, fields, log, err);
+  run.run();
 
   // The snapshot first: with it the rest can be made again.
-  if (!o.snapshot.empty()) write_state();
+  if (!o.snapshot.empty()) run.write_state();
   if (!o.data_file.empty())
-    write_output(scene, "output.data_file",
-                 [&] { write_data_file(o.data_file, scene.engine, engine->state_now(), t_end); });
+    write_output(scene, "output.data_file", [&] {
+      write_data_file(o.data_file, scene.engine, engine->state_now(), scene.run.end_time());
+    });
   std::string fallback;
   if (fields) {
     FieldSampler::Written written;

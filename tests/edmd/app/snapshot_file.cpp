@@ -188,33 +188,50 @@ void write_snapshot(const std::string &path, const SnapshotFile &file)
   out.commit();
 }
 
-SnapshotFile read_snapshot_file(const std::string &path)
-{
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the snapshot file");
-  int line_number = 0;
-  std::string text;
-  bool at_end = false;
-  auto read_line = [&]() {
-    at_end = !std::getline(in, text);
-    if (!at_end) ++line_number;
-    return !at_end;
+namespace {
+
+  // The snapshot's lines in order, each as Fields, with the line number.
+  class SnapshotLines {
+   public:
+    explicit SnapshotLines(const std::string &path) : path_(path), in_(path)
+    {
+      if (!in_) throw InputError(path + ": cannot open the snapshot file");
+    }
+    const std::string &path() const { return path_; }
+    const std::string &text() const { return text_; }
+    int number() const { return number_; }
+    // False at the end of the file.
+    bool read()
+    {
+      if (!std::getline(in_, text_)) return false;
+      ++number_;
+      return true;
+    }
+    Fields next()
+    {
+      if (!read())
+        throw InputError(path_ + ":" + std::to_string(number_ + 1) + ": the snapshot is truncated");
+      return Fields(path_, number_, text_);
+    }
+    // Nothing but an empty line may follow what was read last.
+    void expect_end(const char *after)
+    {
+      if (read() && !text_.empty())
+        throw InputError(path_ + ":" + std::to_string(number_) + ": unexpected text after " +
+                         after);
+    }
+
+   private:
+    std::string path_;
+    std::ifstream in_;
+    std::string text_;
+    int number_ = 0;
   };
-  auto next = [&]() {
-    if (!read_line())
-      throw InputError(path + ":" + std::to_string(line_number + 1) +
-                       ": the snapshot is truncated");
-    return Fields(path, line_number, text);
-  };
-  read_line();
-  const int format = text == kMagic1 ? 1 : text == kMagic2 ? 2 : text == kMagic3 ? 3 : 0;
-  if (at_end || format == 0)
-    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1, 2 or 3 (got '" + text +
-                     "')");
-  SnapshotFile file;
-  Snapshot &s = file.state;
-  if (format >= 2) {
-    Fields f = next();
+
+  // Line 2 of formats 2 and 3: the grains the snapshot belongs to.
+  void read_grains_line(SnapshotLines &lines, SnapshotFile &file)
+  {
+    Fields f = lines.next();
     f.expect("grains");
     const std::string domain = f.word();
     if (domain != "annulus" && domain != "box")
@@ -223,68 +240,69 @@ SnapshotFile read_snapshot_file(const std::string &path)
     file.diameter = f.finite("the diameter");
     file.mass = f.finite("the mass");
     if (!(file.diameter > 0.0 && file.mass > 0.0))
-      f.fail("the diameter and the mass must be > 0 (got '" + text + "')");
+      f.fail("the diameter and the mass must be > 0 (got '" + lines.text() + "')");
     f.end();
     file.has_grains = true;
   }
+
+  // The time, tallies and largest-overlap lines.
+  void read_engine_lines(SnapshotLines &lines, int format, Snapshot &s)
   {
-    Fields f = next();
-    f.expect("time");
-    s.time = f.finite("the time");
-    f.end();
-  }
-  {
-    Fields f = next();
-    f.expect("tallies");
-    read_tallies(f, format, s.tallies);
-  }
-  {
-    Fields f = next();
-    f.expect("max_overlap");
-    s.max_overlap_seen = f.finite("the largest overlap");
+    Fields time = lines.next();
+    time.expect("time");
+    s.time = time.finite("the time");
+    time.end();
+    Fields tallies = lines.next();
+    tallies.expect("tallies");
+    read_tallies(tallies, format, s.tallies);
+    Fields overlap = lines.next();
+    overlap.expect("max_overlap");
+    s.max_overlap_seen = overlap.finite("the largest overlap");
     if (s.max_overlap_seen < 0.0)
-      f.fail("the largest overlap must be >= 0 (got '" + text.substr(12) + "')");
-    f.end();
+      overlap.fail("the largest overlap must be >= 0 (got '" + lines.text().substr(12) + "')");
+    overlap.end();
   }
-  Fields header = next();
-  header.expect("particles");
-  // Reserved with a cap: a corrupt count must not allocate gigabytes before
-  // the file runs out.
-  const std::uint64_t n = header.count(kMaxSnapshotParticles);
-  header.end();
-  s.particles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 1u << 20)));
-  for (std::uint64_t i = 0; i < n; i++) {
-    Fields f = next();
-    ParticleState p{};
-    for (double *x : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.t_local})
-      *x = f.finite("a position, velocity or local clock");
-    const std::string last = f.peek();
-    p.t_last_collision = f.real();
-    p.collisions = f.count();
-    f.end();
-    const std::string particle = "particle " + std::to_string(i) + ": ";
-    if (p.t_local > s.time)
-      f.fail(particle + "its local clock " + format_number(p.t_local) +
-             " s is after the snapshot time " + format_number(s.time) + " s");
-    // -inf: it has not collided yet.
-    if (std::isnan(p.t_last_collision) || p.t_last_collision == INFINITY ||
-        p.t_last_collision > s.time)
-      f.fail(particle + "its last collision, at " + format_number(p.t_last_collision) +
-             " s, is after the snapshot time " + format_number(s.time) + " s (got '" + last + "')");
-    s.particles.push_back(p);
+
+  void read_particles(SnapshotLines &lines, Snapshot &s)
+  {
+    Fields header = lines.next();
+    header.expect("particles");
+    // Reserved with a cap: a corrupt count must not allocate gigabytes
+    // before the file runs out.
+    const std::uint64_t n = header.count(kMaxSnapshotParticles);
+    header.end();
+    s.particles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 1u << 20)));
+    for (std::uint64_t i = 0; i < n; i++) {
+      Fields f = lines.next();
+      ParticleState p{};
+      for (double *x : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.t_local})
+        *x = f.finite("a position, velocity or local clock");
+      const std::string last = f.peek();
+      p.t_last_collision = f.real();
+      p.collisions = f.count();
+      f.end();
+      const std::string particle = "particle " + std::to_string(i) + ": ";
+      if (p.t_local > s.time)
+        f.fail(particle + "its local clock " + format_number(p.t_local) +
+               " s is after the snapshot time " + format_number(s.time) + " s");
+      // -inf: it has not collided yet.
+      if (std::isnan(p.t_last_collision) || p.t_last_collision == INFINITY ||
+          p.t_last_collision > s.time)
+        f.fail(particle + "its last collision, at " + format_number(p.t_last_collision) +
+               " s, is after the snapshot time " + format_number(s.time) + " s (got '" + last +
+               "')");
+      s.particles.push_back(p);
+    }
   }
-  if (format == 1) {
-    if (read_line() && !text.empty())
-      throw InputError(path + ":" + std::to_string(line_number) +
-                       ": unexpected text after the last particle");
-    return file;
-  }
-  Fields f = next();
-  const std::string key = f.word();
-  if (key == "fields") {
+
+  // The averaging window after its 'fields SIGNATURE' line; snapshot_tallies
+  // are where the window's tallies start in formats without their own.
+  FieldWindowState read_field_window(SnapshotLines &lines, int format, std::string signature,
+                                     const Tallies &snapshot_tallies)
+  {
     FieldWindowState w;
-    w.signature = f.rest();
-    Fields window = next();
+    w.signature = std::move(signature);
+    Fields window = lines.next();
     window.expect("window");
     w.samples = static_cast<long long>(window.count(INT64_MAX));
     w.samples_in_block = static_cast<int>(window.count(INT32_MAX));
@@ -294,9 +312,9 @@ SnapshotFile read_snapshot_file(const std::string &path)
     window.end();
     if (values * (blocks + 1) > kMaxWindowValues)
       window.fail("the window's blocks hold more than " + std::to_string(kMaxWindowValues) +
-                  " values (got '" + text + "')");
+                  " values (got '" + lines.text() + "')");
     auto read_values = [&](const char *name, std::uint64_t count) {
-      Fields v = next();
+      Fields v = lines.next();
       v.expect(name);
       std::vector<double> out(static_cast<std::size_t>(count));
       for (double &x : out) x = v.finite("a sum of the fields");
@@ -304,25 +322,49 @@ SnapshotFile read_snapshot_file(const std::string &path)
       return out;
     };
     if (format >= 3) {
-      Fields t = next();
+      Fields t = lines.next();
       t.expect("window_tallies");
       read_tallies(t, format, w.start_tallies);
     } else {
-      w.start_tallies = s.tallies;    // the impact statistics start here
+      w.start_tallies = snapshot_tallies;    // the impact statistics start here
     }
     w.current_block = read_values("current", values);
     for (std::uint64_t b = 0; b < blocks; b++) w.blocks.push_back(read_values("block", values));
     if (sectors) w.sector_counts = read_values("sectors", sectors);
-    file.fields = std::move(w);
-    f = next();
+    return w;
+  }
+
+}    // namespace
+
+SnapshotFile read_snapshot_file(const std::string &path)
+{
+  SnapshotLines lines(path);
+  const bool empty = !lines.read();
+  const std::string &magic = lines.text();
+  const int format = magic == kMagic1 ? 1 : magic == kMagic2 ? 2 : magic == kMagic3 ? 3 : 0;
+  if (empty || format == 0)
+    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1, 2 or 3 (got '" +
+                     (empty ? std::string() : magic) + "')");
+  SnapshotFile file;
+  Snapshot &s = file.state;
+  if (format >= 2) read_grains_line(lines, file);
+  read_engine_lines(lines, format, s);
+  read_particles(lines, s);
+  if (format == 1) {
+    lines.expect_end("the last particle");
+    return file;
+  }
+  Fields f = lines.next();
+  const std::string key = f.word();
+  if (key == "fields") {
+    file.fields = read_field_window(lines, format, f.rest(), s.tallies);
+    f = lines.next();
     f.expect("end");
   } else if (key != "end") {
     f.fail("expected 'fields' or 'end' (got '" + key + "')");
   }
   f.end();
-  if (read_line() && !text.empty())
-    throw InputError(path + ":" + std::to_string(line_number) +
-                     ": unexpected text after the end line");
+  lines.expect_end("the end line");
   return file;
 }
 
