@@ -86,8 +86,9 @@ def compare(name: str, a: ArrayLike, ea: ArrayLike, b: ArrayLike, eb: ArrayLike,
     diff = a - b
     combined = np.sqrt(ea ** 2 + eb ** 2)
     scale = np.sqrt(np.mean(b ** 2))
+    # Rows empty in both (above the bed) agree exactly: z = 0, not 0/0.
     with np.errstate(divide="ignore", invalid="ignore"):
-        z = np.where(combined > 0, diff / combined, np.inf)
+        z = np.where(combined > 0, diff / combined, np.where(diff == 0, 0.0, np.inf))
     return {
         "name": name,
         "n": n,
@@ -241,9 +242,10 @@ def contact_report(contacts: dict[str, dict[str, Any]]) -> list[str]:
     off = [kind for kind, c in contacts.items()
            if abs(c["e_energy"] - c["e_set"]) > 0.05 * max(c["e_set"], 0.05)]
     if off:
-        lines.append("warning: the restitution met differs from the one set by more than 5% at "
-                     + ", ".join(off) + " (TC-elastic impacts): the hard-sphere reference there is "
-                     "not the scene's restitution; compare with a smaller tc")
+        lines.append("note: the restitution met differs from the one set by more than 5% at "
+                     + ", ".join(off) + ": grains pinched against it meet it elastically (TC "
+                     "model), and it dissipates as one of restitution e_energy "
+                     "(docs/annulus_edmd.rst, 'Per-boundary diagnostics')")
     return lines
 
 

@@ -232,19 +232,22 @@ double Engine::max_overlap_seen() const
   return impl_->max_overlap;
 }
 
-// Luding & McNamara (1998) read t_c as the duration of a real contact: a
-// collision is elastic when a partner collided less than t_c ago, which stops
-// inelastic collapse, and the results do not depend on t_c once t_c is small
-// against the time between collisions. We take t_c = 1e-5 s for the reference
-// 5 mm glass beads (of the order of their contact duration, tens of
-// microseconds), scaled as sqrt(sigma/g) so that it is the same in any units:
-// t_c = 4.43e-4 sqrt(sigma/g). A periodic box has no gravity and hence no
-// intrinsic time scale: the default there is 0 (off); set tc explicitly.
+// Luding & McNamara (1998): a collision is elastic when a partner collided
+// less than t_c ago, which stops inelastic collapse. The default was chosen
+// by measurement (docs/benchmarks.rst, "The engine at dissipative walls"):
+// swept from 1e-4 to 1e-7 s against soft spheres, which need no TC model,
+// the fields of the monolayer and of four layers stop moving toward the
+// soft ones at 1e-6 s (1e-5 s leaves T_x 2% off in the monolayer at
+// e_ow = 0.2, eta(z) 0.7% in four layers), and in driven beds the cost does
+// not depend on t_c. So t_c = 1e-6 s for the reference 5 mm beads, scaled as
+// sqrt(sigma/g) to be the same in any units: t_c = 4.43e-5 sqrt(sigma/g).
+// A periodic box has no gravity and hence no intrinsic time scale: the
+// default there is 0 (off); set tc explicitly.
 double Engine::default_tc(const EngineConfig &config)
 {
   if (config.domain == Domain::PeriodicBox || !(config.gravity > 0.0) || !(config.diameter > 0.0))
     return 0.0;
-  return 4.43e-4 * std::sqrt(config.diameter / config.gravity);
+  return 4.43e-5 * std::sqrt(config.diameter / config.gravity);
 }
 
 }    // namespace annulus::edmd

@@ -220,9 +220,9 @@ class Engine {
   // Largest overlap (in units of sigma) seen at any processed event.
   double max_overlap_seen() const;
   // TC default used when EngineConfig::tc < 0: in the annulus
-  // 4.43e-4 sqrt(sigma / g), i.e. 1e-5 s for the 5 mm reference beads (of the
-  // order of a real contact's duration, Luding & McNamara 1998); 0 (off) in
-  // the periodic box, which has no time scale of its own.
+  // 4.43e-5 sqrt(sigma / g), i.e. 1e-6 s for the 5 mm reference beads (the
+  // measured choice, see default_tc in edmd_engine.cpp); 0 (off) in the
+  // periodic box, which has no time scale of its own.
   static double default_tc(const EngineConfig &config);
   // About the memory (bytes) an engine takes for `grains` grains whose
   // centres reach up to highest_z (annulus; ignored in a periodic box): its

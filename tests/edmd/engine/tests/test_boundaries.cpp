@@ -180,7 +180,7 @@ namespace {
     ASSERT_GT(c.tc, 0.0);
     const std::vector<ParticleState> start = {grain(9 * kSigma, 0.0, 2 * kSigma, 0.0, 0.0, 0.0)};
     Engine engine(c, start);
-    const double duration = 2.0;
+    const double duration = 0.5;    // at most 1e6 impacts at the default t_c
     ASSERT_TRUE(engine.run_until(duration, 2000000));
     const Tallies &t = engine.tallies();
     EXPECT_GT(t.tc_elastic(), 0u);
@@ -199,8 +199,9 @@ namespace {
   TEST(TcModel, DefaultFollowsTheBeadScale)
   {
     const EngineConfig c = reference_annulus(0.9, 0.9);
-    // 1e-5 s for the 5 mm reference beads, about their contact duration.
-    EXPECT_NEAR(Engine::default_tc(c), 1e-5, 1e-7);
+    // 1e-6 s for the 5 mm reference beads (docs/benchmarks.rst, "The engine
+    // at dissipative walls").
+    EXPECT_NEAR(Engine::default_tc(c), 1e-6, 1e-8);
     EXPECT_EQ(Engine::default_tc(elastic_box()), 0.0);
   }
 

@@ -97,8 +97,9 @@ namespace {
     expect_consistent(engine);
   }
 
-  // The same beds with the TC model on keep going: the clock advances by
-  // 0.02 s or more per 1e6 events (measured), stall_time is 2.3e-5 s.
+  // The same beds with the TC model on keep going: at the default tc (1e-6 s)
+  // the clock advances by 0.022 s or more per 1e6 events (measured: 0.045 to
+  // 0.074 s in these 2e6 events), a thousand times stall_time (2.3e-5 s).
   TEST_P(Collapse, TcOnStaticBedKeepsWorking)
   {
     EngineConfig c = reference_annulus(0.6, 0.6);
@@ -108,7 +109,7 @@ namespace {
     Engine engine(c, bed(c, 2644));
     std::string failure;
     EXPECT_TRUE(run_checked(engine, 4, 500000, &failure)) << failure;
-    EXPECT_GT(engine.time(), 0.05);
+    EXPECT_GT(engine.time(), 0.03);
     EXPECT_GT(engine.tallies().tc_elastic(), 0u);
     expect_consistent(engine);
   }
@@ -243,7 +244,7 @@ namespace {
     Engine engine(c, bed(c, 6610));
     std::string failure;
     EXPECT_TRUE(run_checked(engine, 3, 500000, &failure)) << failure;
-    EXPECT_GT(engine.time(), 0.05);
+    EXPECT_GT(engine.time(), 0.03);
     expect_consistent(engine);
   }
 
