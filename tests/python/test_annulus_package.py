@@ -200,6 +200,20 @@ def check_mixed_sets(check: Checks, fields: str, work: str) -> None:
     check("format 1 is no longer read" in message, f"a format-1 file: {message!r}")
 
 
+def check_comparison(check: Checks) -> None:
+    """The cross-check's chi^2 of a profile: rows empty in both runs (no
+    grain above the bed: value and error 0) agree exactly and count 0; a
+    difference where both errors are 0 stays infinitely significant."""
+    zero = [0.0, 0.0]
+    r = annulus.crosscheck.compare("p", [1.0, 2.0] + zero, [0.1, 0.1] + zero,
+                                   [1.2, 2.0] + zero, [0.1, 0.1] + zero, np)
+    check(r["n"] == 4 and abs(r["chi2"] - 0.5) < 1e-12 and r["within"] == 4,
+          f"compare: rows empty in both runs count as agreeing (chi2 {r['chi2']}, expected "
+          "(2^2/2 + 0) / 4 = 0.5)")
+    r = annulus.crosscheck.compare("p", [1.0, 1.0], [0.0, 0.1], [2.0, 1.0], [0.0, 0.1], np)
+    check(r["chi2"] == float("inf"), f"compare: a difference without error: chi2 {r['chi2']}")
+
+
 def main(argv: list[str]) -> int:
     build, scene, work = argv
     shutil.rmtree(work, ignore_errors=True)
@@ -223,6 +237,7 @@ def main(argv: list[str]) -> int:
     check_companions(check, ds)
     check_height_profile(check, ds)
     check_mixed_sets(check, fields, work)
+    check_comparison(check)
     if check.failures:
         print(f"{len(check.failures)} check(s) failed")
         return 1
