@@ -5,7 +5,7 @@
 # seeds 1 and 2, each classified by annulus-rolls over its first 50, 100 and
 # 200 blocks (T, 2T, 4T of averaging; rolls_table.py --blocks): runs in
 # run/consistency/, the table
-# in run/consistency.md. About 20 minutes of CPU (10 minutes on 2 cores).
+# in run/consistency.md. About 9 minutes of CPU (5 minutes on 2 cores).
 #
 #   consistency.sh [A] [B] [C]      (default: all three)
 set -euo pipefail

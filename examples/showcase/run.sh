@@ -9,7 +9,7 @@
 #
 # Full runs (outputs in run/): LAMMPS 2 s of settling and 24 s of averaging
 # (all three), about 10 s of CPU per simulated second each; the
-# engine 5 s and 50 s, about 0.5-1 s per simulated second. --quick
+# engine 5 s and 50 s, about 0.45 s per simulated second. --quick
 # (outputs in run-quick/): LAMMPS 0.5 s and 1 s, the engine 1 s and 5 s:
 # a minute or two in all, too short for a classification.
 set -euo pipefail
