@@ -79,3 +79,10 @@ add_test(NAME python_annulus_package
           ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/python-annulus-package)
 set_tests_properties(python_annulus_package PROPERTIES TIMEOUT 300)
+
+# Tracers in LAMMPS (docs/annulus_pept.rst): the stock dump recipe on grains
+# in free flight, converted to the tracer trajectory format.
+add_test(NAME python_lammps_tracers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_lammps_tracers.py
+          ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python-lammps-tracers)
+set_tests_properties(python_lammps_tracers PROPERTIES TIMEOUT 120)

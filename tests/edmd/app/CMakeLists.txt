@@ -12,7 +12,8 @@ add_library(annulus_edmd_app STATIC
   run.cpp
   run_log.cpp
   scene.cpp
-  snapshot_file.cpp)
+  snapshot_file.cpp
+  tracer_file.cpp)
 target_include_directories(annulus_edmd_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(annulus_edmd_app PUBLIC annulus_edmd annulus_core yaml-cpp CLI11::CLI11)
 

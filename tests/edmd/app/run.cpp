@@ -7,6 +7,7 @@
 #include "placement.h"
 #include "run_log.h"
 #include "snapshot_file.h"
+#include "tracer_file.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -382,6 +383,7 @@ namespace {
     if (!o.data_file.empty()) out.push_back({"output.data_file", o.data_file});
     if (!o.equilibrated_data_file.empty())
       out.push_back({"output.equilibrated_data_file", o.equilibrated_data_file});
+    if (!o.tracers.empty()) out.push_back({"output.tracers", o.tracers, false, true});
     return out;
   }
 
@@ -786,11 +788,17 @@ namespace {
   class ScheduledRun {
    public:
     ScheduledRun(const Scene &scene, const RunOptions &options, Engine &engine,
-                 std::optional<FieldSampler> &fields, RunLog &log, std::ostream &err) :
+                 std::optional<FieldSampler> &fields, std::optional<TracerFile> &tracers,
+                 RunLog &log, std::ostream &err) :
         scene_(scene),
-        o_(scene.output), engine_(engine), fields_(fields), log_(log), t_start_(engine.time()),
-        t_end_(scene.run.end_time()), t_eq_(scene.run.equilibration),
+        o_(scene.output), engine_(engine), fields_(fields), tracers_(tracers), log_(log),
+        t_start_(engine.time()), t_end_(scene.run.end_time()), t_eq_(scene.run.equilibration),
         samples_(t_eq_, scene.run.sample_interval, fields ? fields->count() : 0, t_end_),
+        tracer_samples_(
+            t_eq_, o_.tracer_interval,
+            tracers ? static_cast<long long>(std::floor(scene.run.averaging / o_.tracer_interval))
+                    : 0,
+            t_end_),
         logs_(0.0, o_.log_interval, static_cast<long long>(std::ceil(t_end_ / o_.log_interval)),
               t_end_),
         snapshots_(0.0, o_.snapshot_interval,
@@ -811,6 +819,7 @@ namespace {
         samples_.skip_through(t_start_);
       logs_.skip_through(t_start_);
       snapshots_.skip_through(t_start_);
+      tracer_samples_.skip_through(t_start_);
     }
 
     // A failed guard (RunFailure: collapse, a grain beyond a wall, a runaway
@@ -860,6 +869,7 @@ namespace {
     {
       double stop = t_end_;
       if (samples_.pending()) stop = std::min(stop, samples_.time());
+      if (tracer_samples_.pending()) stop = std::min(stop, tracer_samples_.time());
       if (logs_.pending()) stop = std::min(stop, logs_.time());
       if (snapshots_.pending()) stop = std::min(stop, snapshots_.time());
       if (equilibrated_pending_ || window_start_pending_) stop = std::min(stop, t_eq_);
@@ -901,11 +911,16 @@ namespace {
         fields_->sample(engine_);
         samples_.advance();
       }
+      if (tracer_samples_.pending() && tracer_samples_.time() == t) {
+        write_output(scene_, "output.tracers", [&] { tracers_->sample(engine_); });
+        tracer_samples_.advance();
+      }
       if (logs_.pending() && logs_.time() == t) {
         if (t != logged_at_) {
           progress_.clear();
           engine_.check();
           log_.row(engine_);
+          if (tracers_) write_output(scene_, "output.tracers", [&] { tracers_->flush(); });
         }
         logged_at_ = t;
         logs_.advance();
@@ -948,10 +963,11 @@ namespace {
     const OutputSettings &o_;
     Engine &engine_;
     std::optional<FieldSampler> &fields_;
+    std::optional<TracerFile> &tracers_;
     RunLog &log_;
     const StopSignals signals_;
     const double t_start_, t_end_, t_eq_;
-    Series samples_, logs_, snapshots_;
+    Series samples_, tracer_samples_, logs_, snapshots_;
     bool equilibrated_pending_, window_start_pending_;
     double logged_at_;
     double snapshot_at_ = NAN;    // time of the last periodic snapshot written
@@ -970,6 +986,11 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   SnapshotFile restart;
   const std::unique_ptr<Engine> engine = make_engine(scene, options, restart);
   check_end_time_against_state(scene, *engine);
+  for (std::size_t id : o.tracer_ids)
+    if (id >= engine->size())
+      throw InputError(scene.key_message(
+          "output.tracer_ids", "names grain " + std::to_string(id) + ", but the run has " +
+                                   std::to_string(engine->size()) + " grains, numbered from 0"));
   std::optional<FieldSampler> fields;
   if (!o.fields.empty() && scene.run.averaging > 0.0) fields.emplace(scene);
   const std::vector<std::string> notes = restart_notes(scene, options, restart, *engine, fields);
@@ -989,8 +1010,13 @@ void run_scene(const Scene &scene, const RunOptions &options, std::ostream &out,
   describe_scene(log, scene, *engine);
   for (const auto &note : notes) log.comment(note);
   if (fields) log.comment(fields->describe());
-  ScheduledRun run(scene, options, *engine, fields, log, err);
+  std::optional<TracerFile> tracers;
+  if (!o.tracers.empty())
+    write_output(scene, "output.tracers",
+                 [&] { tracers.emplace(o.tracers, scene, engine->size(), nullptr); });
+  ScheduledRun run(scene, options, *engine, fields, tracers, log, err);
   run.run();
+  if (tracers) write_output(scene, "output.tracers", [&] { tracers->flush(); });
 
   // The snapshot first: with it the rest can be made again.
   if (!o.snapshot.empty()) run.write_state();

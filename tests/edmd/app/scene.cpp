@@ -617,6 +617,43 @@ namespace {
     r.max_events = static_cast<std::uint64_t>(run.integer("max_events", 0, INT64_MAX, 0));
   }
 
+  // The tracers' grains and interval, with output.tracers (their file).
+  void read_tracers(const Section &output, Scene &scene)
+  {
+    OutputSettings &o = scene.output;
+    if (o.tracers.empty()) {
+      for (const char *key : {"tracer_ids", "tracer_interval"})
+        if (output.has(key)) output.fail(key, "needs output.tracers, the file of the trajectory");
+      return;
+    }
+    if (!(scene.run.averaging > 0.0))
+      output.fail("tracers", "needs run.averaging > 0: the tracers are sampled over the "
+                             "averaging window");
+    if (!output.has("tracer_ids")) output.fail_missing("tracer_ids", "the grains to follow");
+    if (!output.has("tracer_interval"))
+      output.fail_missing("tracer_interval", "the time between two positions");
+    const YAML::Node ids = output.node("tracer_ids");
+    if (!ids.IsSequence() || ids.size() == 0)
+      output.fail("tracer_ids", "must be a list of grain numbers, e.g. [0, 17]");
+    for (std::size_t k = 0; k < ids.size(); k++) {
+      long long id = -1;
+      if (!ids[k].IsScalar() || !YAML::convert<long long>::decode(ids[k], id) || id < 0)
+        output.fail("tracer_ids", "must hold whole numbers >= 0 (grains are numbered from 0)");
+      const auto n = static_cast<std::size_t>(id);
+      if (std::find(o.tracer_ids.begin(), o.tracer_ids.end(), n) != o.tracer_ids.end())
+        output.fail("tracer_ids", "names grain " + std::to_string(id) + " twice");
+      o.tracer_ids.push_back(n);
+    }
+    scene.origins["output.tracer_ids"] = output.origin("tracer_ids", "");
+    o.tracer_interval = output.positive("tracer_interval", Kind::Time);
+    const double lines = scene.run.averaging / o.tracer_interval * double(o.tracer_ids.size());
+    if (!(lines <= kMaxTracerLines))
+      output.fail("tracer_interval", "gives " + format_number(lines) +
+                                         " lines of tracer positions over run.averaging, more "
+                                         "than " +
+                                         format_number(kMaxTracerLines));
+  }
+
   // The output files (each key's origin kept for the messages) and their
   // intervals, bounded.
   void read_outputs(const Section &output, Scene &scene)
@@ -624,7 +661,8 @@ namespace {
     const bool annulus = scene.engine.domain == Domain::Annulus;
     const RunSettings &r = scene.run;
     output.allow_only({"directory", "fields", "log", "snapshot", "snapshot_interval", "data_file",
-                       "equilibrated_data_file", "log_interval"});
+                       "equilibrated_data_file", "log_interval", "tracers", "tracer_ids",
+                       "tracer_interval"});
     OutputSettings &o = scene.output;
     o.directory = output.word("directory", ".");
     const KeyOrigin directory = output.origin("directory", "'.'");
@@ -644,6 +682,7 @@ namespace {
     o.snapshot = file_key("snapshot", "final.snapshot");
     o.data_file = file_key("data_file", "final.data");
     o.equilibrated_data_file = file_key("equilibrated_data_file", "");
+    o.tracers = file_key("tracers", "");
     o.log_interval = output.positive("log_interval", Kind::Time, o.log_interval);
     scene.origins["output.log_interval"] = output.origin("log_interval", "0.1");
     // Unbounded outputs are refused (issue 15, item 7): a log row costs a line
@@ -664,6 +703,7 @@ namespace {
                                              " snapshots up to t = " + format_number(r.end_time()) +
                                              " s, more than " + format_number(kMaxSnapshots));
     }
+    read_tracers(output, scene);
   }
 
   // The sampling interval of the fields, over run.averaging.

@@ -68,6 +68,11 @@ struct OutputSettings {
   std::string fields, log, snapshot, data_file, equilibrated_data_file;
   double log_interval = 0.1;         // s
   double snapshot_interval = 0.0;    // s between periodic snapshots; 0: none
+  // The tracer trajectory (empty: none): these grains' positions every
+  // tracer_interval over the averaging window.
+  std::string tracers;
+  std::vector<std::size_t> tracer_ids;
+  double tracer_interval = 0.0;    // s
 };
 
 // Where a key's value came from, for messages about it found after reading
@@ -85,6 +90,7 @@ struct KeyOrigin {
 constexpr double kMaxSamples = 1.0e8;          // field samples over the window
 constexpr double kMaxLogRows = 1.0e6;          // rows of the log (~150 MB)
 constexpr double kMaxSnapshots = 1.0e5;        // periodic snapshots over the run
+constexpr double kMaxTracerLines = 1.0e8;      // lines of the tracer file (~8 GB)
 constexpr double kMaxRunTimeScales = 1.0e6;    // end time, in sigma / v_ref
 
 struct Scene {

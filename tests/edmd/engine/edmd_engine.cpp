@@ -184,6 +184,11 @@ std::vector<ParticleState> Engine::state_now() const
   return out;
 }
 
+ParticleState Engine::state_of(std::size_t i) const
+{
+  return impl_->state_at(static_cast<int>(i), impl_->time);
+}
+
 Snapshot Engine::snapshot() const
 {
   Snapshot s;

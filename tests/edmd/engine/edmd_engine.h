@@ -213,6 +213,8 @@ class Engine {
   // Position and velocity of every particle at time() (no state change).
   // ParticleState::t_local of the result is time().
   std::vector<ParticleState> state_now() const;
+  // The same for one particle (index < size()), without the others.
+  ParticleState state_of(std::size_t i) const;
   Snapshot snapshot() const;
 
   double kinetic_energy() const;      // at time()

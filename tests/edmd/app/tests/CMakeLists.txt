@@ -9,7 +9,8 @@ add_executable(test_edmd_app
   test_placement.cpp
   test_runs.cpp
   test_scene.cpp
-  test_stress.cpp)
+  test_stress.cpp
+  test_tracers.cpp)
 target_link_libraries(test_edmd_app PRIVATE annulus_edmd_app GTest::gtest_main)
 target_compile_definitions(test_edmd_app PRIVATE
   ANNULUS_EDMD_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
