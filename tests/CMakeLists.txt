@@ -86,3 +86,16 @@ add_test(NAME python_lammps_tracers
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_lammps_tracers.py
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python-lammps-tracers)
 set_tests_properties(python_lammps_tracers PROPERTIES TIMEOUT 120)
+
+# Virtual PEPT (docs/annulus_pept.rst): the emulator and the analysis on
+# synthetic trajectories with known answers, and the analysis of exact
+# engine tracers against the exact fields of the same run.
+add_test(NAME python_pept
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pept.py
+          ${CMAKE_CURRENT_BINARY_DIR}/python-pept)
+set_tests_properties(python_pept PROPERTIES TIMEOUT 300)
+add_test(NAME pept_convergence
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pept_convergence.py
+          ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/pept-convergence)
+set_tests_properties(pept_convergence PROPERTIES TIMEOUT 300)
