@@ -59,3 +59,6 @@ r=$results
 "$repo/tools/annulus-plot" "$results/pept-2mm-1.5ms/fields.txt" --compare "$results/exact/fields.txt" \
   --labels "PEPT 2 mm 1.5 ms,exact" --out "$results/figures" > /dev/null
 "$here/../scrub-paths.sh" "$results"
+# The PEPT field files name their trajectory's source (the scene): relative
+# to the repository, as the scrub leaves the other files.
+grep -rlF "$repo/" "$results" | xargs -r sed -i "s|$repo/||g"
