@@ -16,6 +16,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from .fields import InputError
+from .pept import finite_number, read_text_lines, whole_number
 
 
 @dataclass
@@ -35,23 +36,9 @@ class Frame:
     diameter: float = 0.0
 
 
-def _number(text: str, where: str, what: str) -> float:
-    try:
-        x = float(text)
-    except ValueError:
-        raise InputError(f"{where}: {what} must be a number (got '{text}')") from None
-    if not math.isfinite(x):
-        raise InputError(f"{where}: {what} must be finite (got '{text}')")
-    return x
-
-
 def read_dump(path: str, timestep: float | None = None) -> Iterator[DumpFrame]:
     """The frames of a LAMMPS text dump, in file order, atoms by ID."""
-    try:
-        with open(path) as f:
-            lines = f.read().splitlines()
-    except OSError as e:
-        raise InputError(f"{path}: cannot read the dump: {e.strerror}") from None
+    lines = read_text_lines(path)
     k = 0
 
     def expect(prefix: str) -> str:
@@ -69,10 +56,10 @@ def read_dump(path: str, timestep: float | None = None) -> Iterator[DumpFrame]:
         time = math.nan
         if lines[k].startswith("ITEM: TIME"):
             expect("ITEM: TIME")
-            time = _number(lines[k].strip(), f"{path}:{k + 1}", "the time")
+            time = finite_number(lines[k].strip(), f"{path}:{k + 1}: the time")
             k += 1
         expect("ITEM: TIMESTEP")
-        step = _number(lines[k].strip(), f"{path}:{k + 1}", "the timestep")
+        step = whole_number(lines[k].strip(), f"{path}:{k + 1}", "the timestep", 0)
         k += 1
         if math.isnan(time):
             if timestep is None:
@@ -80,7 +67,7 @@ def read_dump(path: str, timestep: float | None = None) -> Iterator[DumpFrame]:
                                  "give the timestep size (--timestep)")
             time = step * timestep
         expect("ITEM: NUMBER OF ATOMS")
-        count = int(_number(lines[k].strip(), f"{path}:{k + 1}", "the number of atoms"))
+        count = whole_number(lines[k].strip(), f"{path}:{k + 1}", "the number of atoms", 1)
         k += 1
         expect("ITEM: BOX BOUNDS")
         k += 3
@@ -98,8 +85,9 @@ def read_dump(path: str, timestep: float | None = None) -> Iterator[DumpFrame]:
             if len(words) != len(columns):
                 raise InputError(f"{path}:{k + 1}: {len(words)} values, expected {len(columns)}")
             at = f"{path}:{k + 1}"
-            rows.append((int(_number(words[where[0]], at, "id")),
-                         tuple(_number(words[w], at, "a coordinate") for w in where[1:])))
+            rows.append((whole_number(words[where[0]], at, "the id", 1),
+                         tuple(finite_number(words[w], f"{at}: a coordinate")
+                               for w in where[1:])))
             k += 1
         rows.sort()
         yield DumpFrame(time, [r[0] for r in rows], [r[1] for r in rows])
