@@ -18,7 +18,7 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 build=${ANNULUS_BUILD_DIR:-$repo/build}
 packages=(g++ cmake make xz-utils dpkg-dev libopenmpi-dev openmpi-bin libfftw3-dev
   libgtest-dev libyaml-cpp-dev libcli11-dev python3-numpy python3-matplotlib
-  clang-format cppcheck python3-sphinx)
+  clang-format cppcheck python3-sphinx python3-yaml)
 
 log() { echo "setup: $*" >&2; }
 sudo_if_needed() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }

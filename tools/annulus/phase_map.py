@@ -34,50 +34,31 @@ and python3-numpy, python3-matplotlib.
 from __future__ import annotations
 
 import argparse
-import ctypes
 import hashlib
 import json
 import math
 import os
-import shutil
-import signal
 import subprocess
 import sys
 import time
 from collections.abc import Sequence
-from types import FrameType
-from typing import Any, TextIO
+from typing import Any
 
-from .fields import BIN_COLUMNS, FieldFile, InputError
-
-# A point's result (result.json), and the running children by process id:
-# (point, its step, the child).
-Result = dict[str, Any]
-Running = dict[int, "tuple[Point, int, subprocess.Popen[bytes]]"]
+from .sweep_run import (CLASSES, OUTPUT_KEYS, RESULT, RESULT_VERSION, Point,
+                        Progress, Result, SweepError, UsageError, analysis_result,
+                        check_settings, describe, field_header, load_result, plan_steps,
+                        read_json, run_logged, write_atomically)
 
 PROG = "annulus-phase-map"
 # The repository: the default build directory is REPO/build.
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CLASSES = ("clockwise", "counterclockwise", "double", "unclear")
 DEFAULT_GRID = "0.2,0.4,0.6,0.8,1.0"
 DEFAULT_NAME = "phase_map"
-RESULT = "result.json"
-# The version of result.json, part of the settings' signature: results of an
-# earlier version (format 1 field files, the two-cell classification) are
-# redone.
-RESULT_VERSION = 2
 # Keys the sweep sets itself; a --set of one of them would be overridden.
-RESERVED_KEYS = ("restitution.inner", "restitution.outer", "seed", "output.directory",
-                 "output.fields", "output.log", "output.snapshot", "output.data_file",
-                 "output.equilibrated_data_file")
+RESERVED_KEYS = ("restitution.inner", "restitution.outer", "seed") + OUTPUT_KEYS
 TABLE_COLUMNS = ("e_iw", "e_ow", "class", "strength", "error", "order", "order_err",
                  "inner_wall", "outer_wall", "cells", "eddies", "psi_pos", "psi_pos_err",
                  "psi_neg", "psi_neg_err", "samples", "blocks", "cpu_s", "wall_s")
-# The keys of a complete result.json.
-RESULT_KEYS = ("e_iw", "e_ow", "class", "strength", "error", "order", "order_error",
-               "inner_wall", "outer_wall", "cells", "eddies", "criterion", "psi_pos",
-               "psi_pos_err", "psi_neg", "psi_neg_err", "samples", "blocks", "averaging",
-               "cpu_s", "wall_s", "fields", "signature")
 # The roll criterion options of annulus-rolls, passed through by --reanalyse
 # (the criterion keys of the field files' '# roll criterion:' line).
 CRITERION_OPTIONS = ("wall_band", "bulk_fraction", "height_fraction", "flux_fraction",
@@ -85,15 +66,6 @@ CRITERION_OPTIONS = ("wall_band", "bulk_fraction", "height_fraction", "flux_frac
 # Options that set up runs, meaningless with --reanalyse.
 RUN_OPTIONS = ("-j", "--jobs", "--seed", "--set", "--engine", "--law", "--contact-time",
                "--steps-per-contact")
-
-
-class UsageError(Exception):
-    """A bad option: exit status 2."""
-
-
-class SweepError(Exception):
-    """A failed run or an unusable output directory: exit status 1."""
-
 
 
 # --------------------------------------------------------------------------
@@ -301,66 +273,31 @@ def parse_arguments(argv: Sequence[str] | None) -> argparse.Namespace:
 
 
 # --------------------------------------------------------------------------
-# Points and their commands
+# Points: the sweep's points (annulus.sweep_run) named by their restitutions
 # --------------------------------------------------------------------------
 
 def point_name(e_iw: float, e_ow: float) -> str:
     return f"ei{e_iw:g}_eo{e_ow:g}"
 
 
-class Point:
+class PhasePoint(Point):
+    """A point of the map: restitution.inner = e_iw, restitution.outer = e_ow,
+    named by them in its directory, progress lines and result.json."""
+
+    naming = ("e_iw", "e_ow")
+
     def __init__(self, e_iw: float, e_ow: float, directory: str) -> None:
+        super().__init__({"restitution.inner": e_iw, "restitution.outer": e_ow},
+                         point_name(e_iw, e_ow), directory,
+                         label=f"e_iw {e_iw:<5g} e_ow {e_ow:<5g}")
         self.e_iw, self.e_ow = e_iw, e_ow
-        self.name = point_name(e_iw, e_ow)
-        self.directory = directory
-        self.result = None
-        self.steps = []          # (command, cwd, log file), run in order
-        self.cpu = 0.0
-        self.started = None
-        self.wall = 0.0
-        self.error = None
 
+    def identity(self) -> dict[str, Any]:
+        return {"e_iw": self.e_iw, "e_ow": self.e_ow}
 
-def scene_arguments(args: argparse.Namespace, point: Point, directory: str) -> list[str]:
-    """The scene, its overrides and the point's restitutions and outputs."""
-    command = [os.path.abspath(args.scene), "-q", "-o", directory]
-    for s in args.set:
-        command += ["--set", s]
-    command += ["--set", f"restitution.inner={point.e_iw!r}",
-                "--set", f"restitution.outer={point.e_ow!r}", "--seed", str(args.seed),
-                "--set", "output.log=log.edmd", "--set", "output.snapshot=none",
-                "--set", "output.data_file=none"]
-    return command
-
-
-def plan_steps(args: argparse.Namespace, point: Point, edmd: str, lmp: str) -> None:
-    run_dir = os.path.join(point.directory, "run")
-    point.engine = args.engine
-    if args.engine == "edmd":
-        command = [edmd] + scene_arguments(args, point, run_dir) + [
-            "--set", "output.fields=fields.txt"]
-        point.steps = [(command, point.directory, os.path.join(point.directory, "edmd.out"))]
-        point.fields = os.path.join(run_dir, "fields.txt")
-        point.engine_log = os.path.join(run_dir, "log.edmd")
-        return
-    # Soft spheres: the engine equilibrates (the scene's equilibration only)
-    # and writes the state; it then writes the LAMMPS input of the averaging,
-    # which lmp-annulus runs from that state.
-    hard, soft = os.path.join(run_dir, "hard"), os.path.join(run_dir, "soft")
-    state = os.path.join(hard, "equilibrated.data")
-    base = scene_arguments(args, point, hard) + [
-        "--set", f"output.equilibrated_data_file={state}"]
-    equilibrate = [edmd] + base + ["--set", "run.averaging=0", "--set", "output.fields=none"]
-    generate = [edmd] + base + ["--lammps-input", os.path.join(soft, "in.soft"),
-                                "--law", args.law, "--contact-time", repr(args.contact_time),
-                                "--steps-per-contact", repr(args.steps_per_contact)]
-    simulate = [lmp, "-in", "in.soft", "-log", "log.lammps", "-screen", "none"]
-    point.steps = [(equilibrate, point.directory, os.path.join(point.directory, "edmd.out")),
-                   (generate, point.directory, os.path.join(point.directory, "generate.out")),
-                   (simulate, soft, os.path.join(point.directory, "lammps.out"))]
-    point.fields = os.path.join(soft, "fields.txt")
-    point.engine_log = os.path.join(hard, "log.edmd")
-    point.make_dirs = [hard, soft]
+    def matches(self, result: Result) -> bool:
+        return (f"{result['e_iw']:g}", f"{result['e_ow']:g}") == (f"{self.e_iw:g}",
+                                                                 f"{self.e_ow:g}")
 
 
 def signature(args: argparse.Namespace) -> dict[str, Any]:
@@ -375,272 +312,6 @@ def signature(args: argparse.Namespace) -> dict[str, Any]:
         out.update(law=args.law, contact_time=args.contact_time,
                    steps_per_contact=args.steps_per_contact)
     return out
-
-
-def write_atomically(path: str, text: str) -> None:
-    """Write to a temporary name in the same directory, then rename: a reader
-    (or a resumed sweep) sees the whole file or none."""
-    temporary = f"{path}.part{os.getpid()}"
-    with open(temporary, "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(temporary, path)
-
-
-def read_json(path: str) -> dict[str, Any] | None:
-    """A JSON file's object, or None when it is missing, torn or not an object."""
-    try:
-        with open(path) as f:
-            found = json.load(f)
-    except (OSError, ValueError):
-        return None
-    return found if isinstance(found, dict) else None
-
-
-def load_result(point: Point, sign: dict[str, Any]) -> Result | None:
-    """The point's result when it is complete and of these settings, else None."""
-    result = read_json(os.path.join(point.directory, RESULT))
-    if result is None or any(k not in result for k in RESULT_KEYS):
-        return None
-    if result["signature"] != sign or result["class"] not in CLASSES:
-        return None
-    if f"{result['e_iw']:g}" != f"{point.e_iw:g}" or f"{result['e_ow']:g}" != f"{point.e_ow:g}":
-        return None
-    return result
-
-
-def engine_header(engine_log: str) -> tuple[int | None, float | None]:
-    """N and the end of the equilibration from the engine log's header
-    ('# grains N ...', '# tc ...; start 0 s, equilibration until T s, ...')."""
-    grains, equilibration = None, None
-    try:
-        with open(engine_log) as f:
-            for line in f:
-                if not line.startswith("#"):
-                    break
-                if line.startswith("# grains "):
-                    grains = int(line.split()[2])
-                if "equilibration until" in line:
-                    equilibration = float(line.split("equilibration until")[1].split()[0])
-    except (OSError, ValueError, IndexError):
-        pass
-    return grains, equilibration
-
-
-def header_analysis(meta: dict[str, Any]) -> dict[str, Any]:
-    """The roll analysis of a field file's header in the layout of
-    annulus-rolls --json (the keys that a result uses)."""
-    rolls = meta["rolls"]
-    wall = lambda side: {k: meta[f"{side}_wall"][k] for k in ("verdict", "rows", "down", "up",
-                                                             "mean_down_flux", "error")}
-    return {"class": rolls["name"], "code": rolls["code"], "strength": rolls["strength"],
-            "strength_error": rolls["strength_error"], "order": rolls["order"],
-            "order_error": rolls["order_error"], "upflow_r": rolls["upflow_r"],
-            "criterion": meta["criterion"], "inner": wall("inner"), "outer": wall("outer"),
-            "cells": meta["cells"]}
-
-
-def finite(x: float | None) -> float:
-    """A JSON value as a number (annulus-rolls writes nan and inf as null)."""
-    return math.nan if x is None else float(x)
-
-
-def analysis_result(point: Point, meta: dict[str, Any], analysis: dict[str, Any]) -> Result:
-    """The classification part of a result: the analysis (header_analysis or
-    one object of annulus-rolls --json) and the field file's window (meta)."""
-    name = analysis["class"]
-    if name not in CLASSES:
-        raise SweepError(f"{point.fields}: unknown roll class '{name}'")
-    extremes, grid, samples = meta["extremes"], meta["grid"], meta["samples"]
-    walls = {side: dict(analysis[side], mean_down_flux=finite(analysis[side]["mean_down_flux"]),
-                        error=finite(analysis[side]["error"])) for side in ("inner", "outer")}
-    return {
-        "e_iw": point.e_iw, "e_ow": point.e_ow, "class": name, "code": analysis["code"],
-        "strength": finite(analysis["strength"]), "error": finite(analysis["strength_error"]),
-        "order": finite(analysis["order"]), "order_error": finite(analysis["order_error"]),
-        "upflow_r": finite(analysis["upflow_r"]),
-        "inner_wall": walls["inner"], "outer_wall": walls["outer"],
-        "cells": len(analysis["cells"]),
-        "eddies": sum(c["kind"] == "eddy" for c in analysis["cells"]),
-        "cell_list": analysis["cells"], "criterion": analysis["criterion"],
-        "psi_pos": extremes["positive"]["psi"], "psi_pos_err": extremes["positive"]["error"],
-        "psi_neg": extremes["negative"]["psi"], "psi_neg_err": extremes["negative"]["error"],
-        "samples": samples["samples"], "blocks": samples["blocks"],
-        "R_i": grid["r_lo"], "R_o": grid["r_hi"],
-        "e_ow_eq5": meta.get("walls", {}).get("e_ow_equal"),
-        "units": "reduced" if meta["units"]["reduced"] else "box",
-    }
-
-
-def field_header(path: str) -> dict[str, Any]:
-    """The header of a point's field file (format 2, read by annulus.fields)."""
-    try:
-        return FieldFile(path, BIN_COLUMNS).meta
-    except InputError as error:
-        raise SweepError(str(error)) from None
-
-
-def read_result(point: Point, sign: dict[str, Any]) -> Result:
-    """The classification of a finished point from its field file header."""
-    meta = field_header(point.fields)
-    grains, equilibration = engine_header(point.engine_log)
-    end = float(meta.get("time", "nan"))
-    # The engine's clock starts at 0 and its fields cover the time after the
-    # equilibration; the LAMMPS run's clock starts at the end of it.
-    averaging = end - equilibration if point.engine == "edmd" and equilibration is not None \
-        else end
-    return dict(analysis_result(point, meta, header_analysis(meta)), averaging=averaging,
-                grains=grains, cpu_s=point.cpu, wall_s=point.wall,
-                fields=os.path.relpath(point.fields, point.directory), signature=sign)
-
-
-# --------------------------------------------------------------------------
-# Running: up to -j children at once, each point a chain of commands
-# --------------------------------------------------------------------------
-
-def _die_with_parent() -> None:
-    """Child side: get SIGTERM when the sweep dies, even by SIGKILL, so that no
-    orphan keeps writing into a point that the next sweep redoes."""
-    try:
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)    # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
-
-
-def start(point: Point, step: int, running: Running) -> None:
-    command, cwd, log_path = point.steps[step]
-    with open(log_path, "w") as log:
-        child = subprocess.Popen(command, cwd=cwd, stdin=subprocess.DEVNULL, stdout=log,
-                                 stderr=subprocess.STDOUT, preexec_fn=_die_with_parent)
-    running[child.pid] = (point, step, child)
-
-
-def tail(path: str, lines: int = 6) -> str:
-    try:
-        with open(path, errors="replace") as f:
-            return "".join(f.readlines()[-lines:]).rstrip()
-    except OSError:
-        return "(no output)"
-
-
-def clock(seconds: float) -> str:
-    seconds = int(round(seconds))
-    h, rest = divmod(seconds, 3600)
-    m, s = divmod(rest, 60)
-    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
-
-
-def describe(result: Result) -> str:
-    """The progress line's account of a point: class, order, strength, walls."""
-    text = (f"{result['class']}, order {result['order']:.3f} +- {result['order_error']:.2g}")
-    if result["class"] != "unclear":
-        text += f", strength {result['strength']:.4g} +- {result['error']:.2g}"
-    cells, eddies = result["cells"], result["eddies"]
-    return (text + f" (inner wall {result['inner_wall']['verdict']}, outer wall "
-            f"{result['outer_wall']['verdict']}; {cells} {'cell' if cells == 1 else 'cells'}, "
-            f"{eddies} {'eddy' if eddies == 1 else 'eddies'})")
-
-
-class Progress:
-    """One line per finished point: done/total, elapsed, and the ETA from the
-    wall times measured in this sweep."""
-
-    def __init__(self, total: int, jobs: int, log: TextIO) -> None:
-        self.total, self.jobs, self.log = total, jobs, log
-        self.done = 0
-        self.start = time.monotonic()
-        self.walls = []
-
-    def say(self, text: str) -> None:
-        print(text, flush=True)
-        self.log.write(text + "\n")
-        self.log.flush()
-
-    def finished(self, point: Point, text: str, queued: int, running_points: list[Point]) -> None:
-        self.done += 1
-        elapsed = time.monotonic() - self.start
-        if point.wall > 0:
-            self.walls.append(point.wall)
-        if self.walls and (queued or running_points):
-            mean = sum(self.walls) / len(self.walls)
-            now = time.monotonic()
-            left = queued * mean + sum(max(mean - (now - p.started), 0.0)
-                                       for p in running_points)
-            eta = clock(left / max(1, min(self.jobs, queued + len(running_points))))
-        else:
-            eta = "0:00" if not (queued or running_points) else "?"
-        width = len(str(self.total))
-        self.say(f"[{self.done:>{width}}/{self.total}] e_iw {point.e_iw:<5g} e_ow "
-                 f"{point.e_ow:<5g} {text} | elapsed {clock(elapsed)}, ETA {eta}")
-
-
-def run_points(points: list[Point], args: argparse.Namespace, sign: dict[str, Any],
-               progress: Progress, edmd: str, lmp: str) -> list[Point]:
-    # The costly points first (low e_ow: grains pinched against the outer
-    # wall rattle under the TC model), so that the workers finish together.
-    queue = sorted((p for p in points if p.result is None), key=lambda p: (p.e_ow, p.e_iw))
-    running = {}
-    failures = []
-
-    def finish(point: Point) -> None:
-        point.wall = time.monotonic() - point.started
-        try:
-            point.result = read_result(point, sign)
-            write_atomically(os.path.join(point.directory, RESULT),
-                             json.dumps(point.result, indent=1) + "\n")
-            text = f"{describe(point.result)}, {point.cpu:.1f} s CPU"
-        except (SweepError, OSError) as error:
-            point.result, point.error = None, str(error)
-            failures.append(point)
-            text = f"FAILED: {error}"
-        progress.finished(point, text, len(queue), [p for p, _, _ in running.values()])
-
-    try:
-        while queue or running:
-            while queue and len(running) < args.jobs:
-                point = queue.pop(0)
-                # Whatever an interrupted attempt (or other settings) left is
-                # not a result.
-                shutil.rmtree(os.path.join(point.directory, "run"), ignore_errors=True)
-                os.makedirs(point.directory, exist_ok=True)
-                if os.path.exists(os.path.join(point.directory, RESULT)):
-                    os.remove(os.path.join(point.directory, RESULT))
-                for d in getattr(point, "make_dirs", [os.path.join(point.directory, "run")]):
-                    os.makedirs(d, exist_ok=True)
-                point.started = time.monotonic()
-                start(point, 0, running)
-            pid, status, usage = os.wait4(-1, 0)
-            if pid not in running:
-                continue
-            point, step, child = running.pop(pid)
-            child.returncode = os.waitstatus_to_exitcode(status)
-            point.cpu += usage.ru_utime + usage.ru_stime
-            if child.returncode != 0:
-                point.wall = time.monotonic() - point.started
-                command, _, log_path = point.steps[step]
-                point.error = (f"{os.path.basename(command[0])} exited with "
-                               f"{child.returncode}; end of {log_path}:\n"
-                               f"{tail(log_path)}")
-                failures.append(point)
-                progress.finished(point, f"FAILED: {point.error}", len(queue),
-                                  [p for p, _, _ in running.values()])
-            elif step + 1 < len(point.steps):
-                start(point, step + 1, running)
-            else:
-                finish(point)
-    finally:
-        for _, _, child in running.values():
-            try:
-                child.terminate()
-            except OSError:
-                pass
-        for _, _, child in list(running.values()):
-            try:
-                child.wait(timeout=10)
-            except (subprocess.TimeoutExpired, ChildProcessError):
-                child.kill()
-    return failures
 
 
 # --------------------------------------------------------------------------
@@ -807,7 +478,7 @@ def sweep_points(out: str, sign: dict[str, Any]) -> dict[tuple[str, str], tuple[
         if {k: v for k, v in result["signature"].items() if k != "result_version"} != \
                 {k: v for k, v in sign.items() if k != "result_version"}:
             continue
-        point = Point(result["e_iw"], result["e_ow"], os.path.join(directory, name))
+        point = PhasePoint(result["e_iw"], result["e_ow"], os.path.join(directory, name))
         point.fields = os.path.join(point.directory, result["fields"])
         found[(f"{point.e_iw:g}", f"{point.e_ow:g}")] = (point, result)
     return found
@@ -935,37 +606,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     points = []
     for e_iw in args.inner_values:
         for e_ow in args.outer_values:
-            p = Point(e_iw, e_ow, os.path.join(out, "points", point_name(e_iw, e_ow)))
+            p = PhasePoint(e_iw, e_ow, os.path.join(out, "points", point_name(e_iw, e_ow)))
             plan_steps(args, p, edmd, lmp)
             p.result = load_result(p, sign)
             points.append(p)
 
-    interrupted = []
+    before = sum(p.result is not None for p in points)
+    header = [f"# {time.strftime('%Y-%m-%d %H:%M:%S')} {PROG} " + " ".join(args.argv)]
+    header += [f"{PROG}: {note}"] if note else []
+    header.append(f"{PROG}: {len(points)} points ({len(args.inner_values)} e_iw x "
+                  f"{len(args.outer_values)} e_ow), {before} done before, "
+                  f"{len(points) - before} to run, {args.jobs} at once; engine "
+                  f"{args.engine}; in {out}")
 
-    def stop(signum: int, _frame: FrameType | None) -> None:
-        interrupted.append(signum)
-        raise KeyboardInterrupt
-
-    signal.signal(signal.SIGTERM, stop)
-    with open(os.path.join(out, "log.txt"), "a") as log:
-        progress = Progress(len(points), args.jobs, log)
-        before = [p for p in points if p.result is not None]
-        progress.say(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} {PROG} " + " ".join(args.argv))
-        if note:
-            progress.say(f"{PROG}: {note}")
-        progress.say(f"{PROG}: {len(points)} points ({len(args.inner_values)} e_iw x "
-                     f"{len(args.outer_values)} e_ow), {len(before)} done before, "
-                     f"{len(points) - len(before)} to run, {args.jobs} at once; engine "
-                     f"{args.engine}; in {out}")
-        for p in before:
-            progress.finished(p, f"{describe(p.result)} (done before, skipped)", 0, [])
-        progress.done = len(before)
-        try:
-            failures = run_points(points, args, sign, progress, edmd, lmp)
-        except KeyboardInterrupt:
-            progress.say(f"{PROG}: interrupted; the finished points are kept, run the same "
-                         "command again to resume")
-            return 130 if not interrupted else 128 + interrupted[0]
+    def finish_run(progress: Progress, failures: list[Point]) -> int:
         results = [p.result for p in points if p.result is not None]
         missing = [p.name for p in points if p.result is None]
         try:
@@ -975,36 +629,20 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"{PROG}: error: cannot write {error.filename or out}: {error.strerror}",
                   file=sys.stderr)
             return 1
-        cpu = sum(p.result["cpu_s"] for p in points if p.result is not None)
+        cpu = sum(r["cpu_s"] for r in results)
         progress.say(f"{PROG}: {len(results)} of {len(points)} points done ({cpu:.1f} s CPU "
                      f"in all), {written}")
-        if failures or missing:
-            for p in failures:
-                print(f"{PROG}: error: point e_iw {p.e_iw:g} e_ow {p.e_ow:g}: {p.error}",
-                      file=sys.stderr)
-            print(f"{PROG}: error: {len(missing)} point(s) failed: {' '.join(missing)}",
+        if not failures and not missing:
+            return 0
+        for p in failures:
+            print(f"{PROG}: error: point e_iw {p.e_iw:g} e_ow {p.e_ow:g}: {p.error}",
                   file=sys.stderr)
-            return 1
-    return 0
+        print(f"{PROG}: error: {len(missing)} point(s) failed: {' '.join(missing)}",
+              file=sys.stderr)
+        return 1
 
-
-def check_settings(out: str, sign: dict[str, Any]) -> str | None:
-    """A directory holds one sweep's settings: points of other settings are
-    never mixed in (the grid may differ from run to run). Settings that differ
-    only in the result version are taken over (the old points are redone);
-    returns a note saying so, else None."""
-    path = os.path.join(out, "sweep.json")
-    old = read_json(path) if os.path.exists(path) else sign
-    if old is None:
-        raise SweepError(f"{out} holds a sweep with other settings ((unreadable sweep.json) "
-                         "differ); choose another --out or delete that directory")
-    differ = [k for k in sorted(set(sign) | set(old)) if sign.get(k) != old.get(k)]
-    if differ and differ != ["result_version"]:
-        raise SweepError(f"{out} holds a sweep with other settings ({', '.join(differ)} "
-                         "differ); choose another --out or delete that directory")
-    if differ or not os.path.exists(path):
-        write_atomically(path, json.dumps(sign, indent=1) + "\n")
-    if differ:
-        return (f"the sweep's results were written by an earlier version "
-                f"({old.get('result_version', 1)}, now {RESULT_VERSION}): its points are redone")
-    return None
+    # The costly points first (low e_ow: grains pinched against the outer
+    # wall rattle under the TC model), so that the workers finish together.
+    return run_logged(out, points, args.jobs, sign, header,
+                      f"{PROG}: interrupted; the finished points are kept, run the same "
+                      "command again to resume", finish_run, order=lambda p: (p.e_ow, p.e_iw))
