@@ -15,8 +15,9 @@ for example in "$@"; do
   run="$here/$example/run"
   keep="$here/$example/results"
   [ -d "$run" ] || { echo "keep-results: no $run: run $example/run.sh first" >&2; exit 1; }
-  rm -rf "$keep"
+  # results/crosscheck (examples/friction/crosscheck.sh keeps its own) stays.
   mkdir -p "$keep"
+  find "$keep" -mindepth 1 -maxdepth 1 ! -name crosscheck -exec rm -rf {} +
   # Every case directory: run/ itself or run/CASE/ with a field file, the
   # engine's beside LAMMPS' in CASE/edmd/.
   while IFS= read -r fields; do
@@ -41,7 +42,7 @@ for example in "$@"; do
     else    # a run of the engine alone: its roll figures
       "${plot[@]}" "$dir/fields.txt" --only flow,walls,rolls --out "$target" >/dev/null
     fi
-  done < <(find "$run" -name fields.txt | sort)
+  done < <(find "$run" -path "$run/crosscheck" -prune -o -name fields.txt -print | sort)
   find "$run" -maxdepth 1 -name '*.md' -exec cp {} "$keep/" \;
   if [ "$example" = inner-wall-material ]; then    # the two walls on one colour scale
     for engine in "" /edmd; do

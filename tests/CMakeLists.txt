@@ -33,10 +33,12 @@ set(style_tests
   test_bad_input
   test_stability
   test_stress_scenes
-  test_run_boundaries)
+  test_run_boundaries
+  test_oblique_impact)
 foreach(name IN LISTS style_tests)
   add_executable(${name} lammps/${name}.cpp)
   target_link_libraries(${name} PRIVATE lammps_session annulus_core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endforeach()
 
@@ -99,3 +101,22 @@ add_test(NAME pept_convergence
           ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/pept-convergence)
 set_tests_properties(pept_convergence PROPERTIES TIMEOUT 300)
+
+# tools/annulus-sweep (docs/annulus_sweep.rst) without a cluster: the sweep
+# file, its errors (annulus-edmd --check on every point), the resume rule on
+# short one-layer points, and the Slurm backend against stand-in commands.
+add_test(NAME python_sweep
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_sweep.py
+          ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/phase_map_one_layer.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/python-sweep)
+set_tests_properties(python_sweep PROPERTIES TIMEOUT 300)
+
+# The same sweeps on a real one-node Slurm cluster started (and stopped) by
+# the test: a task cancelled mid-run and resumed, the table identical to the
+# local backend's. Skipped (77) where Slurm is not installed or cannot start.
+add_test(NAME slurm_sweep
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.py
+          ${PROJECT_SOURCE_DIR}/tools/annulus-sweep ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/examples/scenes/phase_map_four_layers.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm-sweep)
+set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

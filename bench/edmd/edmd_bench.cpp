@@ -109,11 +109,27 @@ int main(int argc, char **argv)
 
   // (a) Bulk: elastic spheres, periodic box, N = 2916 (FCC 9^3 x 4),
   // n sigma^3 = 0.5, T = 1; melted for 2e5 events before timing.
-  {
+  // (a') The same with rough grains (docs/physics.rst section 8), beside it:
+  // perfectly rough and elastic (beta0 = 1, no sliding, the energy kept),
+  // and glass-like (mu 0.1, beta0 0.2, cooling: events/s do not depend on
+  // the temperature), each timed right after a smooth run of its own.
+  auto bulk = [&](const char *name, const Roughness &rough) {
     EngineConfig c = elastic_box();
+    c.rough_grain = rough;
     Engine engine(c, fcc_in_box(c, 9, 0.5, 1.0, 1));
     engine.run_until(kInf, 200000);
-    print("bulk n=0.5 elastic", engine.size(), time_events(engine, events));
+    const Measurement m = time_events(engine, events);
+    print(name, engine.size(), m);
+    return m.seconds / m.events;
+  };
+  bulk("bulk n=0.5 elastic", Roughness{});
+  for (const Roughness &rough : {Roughness{1e9, 1.0}, Roughness{0.1, 0.2}}) {
+    const double smooth = bulk("bulk n=0.5 elastic", Roughness{});
+    char name[64];
+    std::snprintf(name, sizeof name, "bulk rough mu=%g beta0=%g", rough.friction,
+                  rough.tangential_restitution);
+    const double cost = bulk(name, rough);
+    std::printf("%26s   cost per event relative to smooth: %.3f\n", "", cost / smooth);
   }
 
   // (b) The annulus scenes (sigma 5 mm, R_i = 3.5 sigma, R_o = 14.5 sigma).
@@ -121,6 +137,12 @@ int main(int argc, char **argv)
   run_scene("four layers (0.2/0.6)", reference_annulus(0.302 * kSigma, 0.2, 0.6), 2644, settle,
             events);
   run_scene("monolayer (0.79/0.79)", reference_annulus(1.12e-3, 0.79, 0.79), 661, settle, events);
+  {
+    EngineConfig c = reference_annulus(1.12e-3, 0.79, 0.79);
+    c.rough_grain = {0.092, 0.21};
+    c.rough_base = c.rough_inner = c.rough_outer = {0.1, 0.3};
+    run_scene("monolayer rough", c, 661, settle, events);
+  }
 
   // Cost per event against N, two ways: (1) four-layer beds in annuli of
   // growing area (R_i = 3.5 sigma, R_o chosen for N / 661 times the

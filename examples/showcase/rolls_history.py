@@ -15,13 +15,14 @@ import sys
 NAMES = {0: "unclear", 1: "clockwise", 2: "counterclockwise", 3: "double"}
 
 
-def plus_minus(value: float, error: float, signed: bool = False) -> str:
-    """'0.975 ± 0.015' (signed: '+0.975 ± 0.015'); '-' without a value, the
-    value alone without an error (also used by rolls_table.py)."""
-    if not math.isfinite(value):
+def plus_minus(value: float | None, error: float | None, signed: bool = False) -> str:
+    """'0.975 ± 0.015' (signed: '+0.975 ± 0.015'); '-' without a value (None
+    in annulus-rolls --json, NaN in a header), the value alone without an
+    error (also used by rolls_table.py)."""
+    if value is None or not math.isfinite(value):
         return "-"
     text = f"{value:+.3f}" if signed else f"{value:.3f}"
-    return text + (f" ± {error:.3f}" if math.isfinite(error) else "")
+    return text + (f" ± {error:.3f}" if error is not None and math.isfinite(error) else "")
 
 
 def main(argv: list[str]) -> int:

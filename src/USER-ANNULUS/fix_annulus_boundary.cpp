@@ -179,6 +179,7 @@ void FixAnnulusBoundary::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
   warn_of_later_force_fixes();
+  warn_of_unintegrated_rotation();
 
   // Stability: how many steps resolve the shortest contact of each surface.
   double local[2] = {1.0e300, 0.0};    // smallest mass, largest radius
@@ -265,6 +266,26 @@ void FixAnnulusBoundary::warn_of_later_force_fixes()
                    fix->id, id);
     return;
   }
+}
+
+/* ----------------------------------------------------------------------
+   Friction, rolling and twisting act through torques: without an
+   integrator of the spins (fix nve/sphere and its kin, or a rigid-body fix)
+   the grains never turn and the contacts stay sliding.
+------------------------------------------------------------------------- */
+
+void FixAnnulusBoundary::warn_of_unintegrated_rotation()
+{
+  if (rotation_warned || comm->me != 0 || !contact_model.turns_grains()) return;
+  for (Fix *fix : modify->get_fix_list())
+    if (std::string(fix->style).find("sphere") != std::string::npos ||
+        utils::strmatch(fix->style, "^rigid"))
+      return;
+  rotation_warned = true;
+  error->warning(FLERR,
+                 "Fix {}: its contact model exerts torques (friction, rolling or twisting), but "
+                 "no fix integrates the grains' rotation: use fix nve/sphere instead of fix nve",
+                 style);
 }
 
 /* ---------------------------------------------------------------------- */

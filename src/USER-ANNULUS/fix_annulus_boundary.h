@@ -194,6 +194,7 @@ class FixAnnulusBoundary : public Fix {
   bool totals_valid;
   bool history_callbacks;
   bool order_warned;
+  bool rotation_warned = false;
   // How the contact histories of the restart file being read convert into
   // this fix's (see restart() and unpack_restart()).
   bool restart_read;    // a record with a layout was read
@@ -206,6 +207,7 @@ class FixAnnulusBoundary : public Fix {
   const std::vector<int> &contact_candidates();
   // Warns (once) of a fix defined after this one that adds forces.
   void warn_of_later_force_fixes();
+  void warn_of_unintegrated_rotation();
   // The contact-history layout of the fix's model and a fingerprint of the
   // model and geometry, as written to restart files.
   annulus::HistoryLayout history_layout() const;

@@ -23,6 +23,11 @@
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
 
+namespace {
+// Moment of inertia of a grain over m r^2: fix nve/sphere's solid sphere.
+constexpr double kSphereInertia = 0.4;
+}    // namespace
+
 /* ----------------------------------------------------------------------
    Run boundaries. LAMMPS's setup of a run recomputes every force from the
    current state, and the velocity it holds then is the end-of-step one, not
@@ -244,7 +249,22 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
   } else {
     m->history = memory;
   }
+  // The model integrates its springs (tangential, rolling, twisting) over
+  // the model's dt. A contact's first step has been in contact only since
+  // the contact began, overlap / |v_n| ago (as its damping is timed):
+  // integrating over the whole step would start the springs one slip of up
+  // to a step too far, a first-order error in the tangential restitution.
+  const bool first_step = memory[memory_slot] == 0.0;
+  if (first_step && !setup) {
+    double relative[3];
+    MathExtra::sub3(atom->v[i], vwall, relative);
+    const double distance = MathExtra::len3(wall_to_centre);
+    const double approach = -MathExtra::dot3(relative, wall_to_centre) / distance;
+    const double overlap = radius - distance;
+    if (approach > 0.0) m->dt = std::min(dt, overlap / approach);
+  }
   m->calculate_forces();
+  m->dt = dt;
 
   // LAMMPS damps with the half-step velocity over the whole step; the
   // end-of-step velocity and the timing of the contact's first step are
@@ -256,8 +276,7 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
   double normal_speed = m->vnnr;
   double normal_force = m->Fntot;
   if (damping != 0.0) {
-    const double c =
-        damping * annulus::contact_start_weight(memory[memory_slot] == 0.0, m->delta, m->vnnr, dt);
+    const double c = damping * annulus::contact_start_weight(first_step, m->delta, m->vnnr, dt);
     const double other_force = MathExtra::dot3(atom->f[i], m->nx);
     if (!setup)
       normal_speed =
@@ -287,14 +306,23 @@ void FixAnnulusBoundary::apply_contact(Surface &surface, int i, const double wal
     surface.work += dt * MathExtra::dot3(force, vwall);
     // Dissipation is the power of everything but the elastic normal force:
     // normal damping, and the tangential force and the torques (friction,
-    // rolling, twisting) against the grain's motion relative to the surface.
-    double tangential[3], relative[3];
+    // rolling, twisting) against the grain's motion relative to the surface,
+    // at the end of the step, as the normal damping: v + dt/(2m) f and
+    // omega + dt/(2I) torque, nve/sphere's last half kick with the forces on
+    // the grain so far (this contact's included). A step's force changes the
+    // kinetic energy by exactly dt F . v(t + dt) between the half steps; with
+    // the half-step velocities the friction tally was first order in dt (5%
+    // of the dissipation at t_c/28).
+    const double half_kick = 0.5 * dt / atom->rmass[i];
+    const double half_spin_kick = half_kick / (kSphereInertia * radius * radius);
+    double tangential[3], relative[3], spin[3];
     for (int k = 0; k < 3; k++) {
       tangential[k] = force[k] - normal_force * m->nx[k];
-      relative[k] = atom->v[i][k] - vwall[k];
+      relative[k] = atom->v[i][k] + half_kick * atom->f[i][k] - vwall[k];
+      spin[k] = atom->omega[i][k] + half_spin_kick * atom->torque[i][k];
     }
     surface.dissipated -=
         dt * ((normal_force - m->Fnormal) * normal_speed + MathExtra::dot3(tangential, relative) +
-              MathExtra::dot3(m->torquesi, atom->omega[i]));
+              MathExtra::dot3(m->torquesi, spin));
   }
 }

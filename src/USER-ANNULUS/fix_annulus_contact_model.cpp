@@ -12,6 +12,7 @@
 #include "gran_sub_mod.h"
 #include "gran_sub_mod_normal.h"
 #include "granular_model.h"
+#include "utils.h"
 
 #include <algorithm>
 #include <cstring>
@@ -148,6 +149,12 @@ AnnulusContactModel::AnnulusContactModel(LAMMPS *lmp, const std::string &style, 
     sub_model_words.insert(sub_model_words.end(), arg + iarg, arg + iarg + 2 + n);
     if (keyword->type == DAMPING) have_damping = true;
     if (keyword->type == TANGENTIAL) have_tangential = true;
+    // The tangential models' last coefficient is mu_s (NULL is a stiffness).
+    const bool friction = n > 0 && strcmp(arg[iarg + 1 + n], "NULL") != 0 &&
+                          utils::numeric(FLERR, arg[iarg + 1 + n], false, lmp) > 0.0;
+    if ((keyword->type == TANGENTIAL && friction) || keyword->type == ROLLING ||
+        keyword->type == TWISTING)
+      turns_grains_ = true;
     iarg += 2 + n;
   }
   // The restitution is the coefficient of coeff_restitution damping; smooth

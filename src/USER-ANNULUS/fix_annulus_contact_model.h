@@ -36,6 +36,9 @@ class AnnulusContactModel : protected Pointers {
   double default_stiffness() const { return default_stiffness_; }
   double default_restitution() const { return default_restitution_; }
   annulus::NormalLaw normal_law() const { return normal_law_; }
+  // A sub-model exerts a torque on the grains: a tangential one with
+  // friction (mu_s > 0), or any rolling or twisting one.
+  bool turns_grains() const { return turns_grains_; }
   // F_n ~ delta^p: the stored elastic energy is F_n delta / (p + 1).
   double force_exponent() const { return force_exponent_; }
   // The model's words as given (with the defaults the fix adds), for the
@@ -66,6 +69,7 @@ class AnnulusContactModel : protected Pointers {
   double default_stiffness_ = 0.0, default_restitution_ = 1.0;
   annulus::NormalLaw normal_law_ = annulus::NormalLaw::Hooke;
   double force_exponent_ = 1.0;
+  bool turns_grains_ = false;
 
   double number(int narg, char **arg, int iarg, const std::string &what) const;
 };

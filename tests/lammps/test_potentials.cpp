@@ -34,6 +34,36 @@ TEST(Potentials, MaterialFilesStateTheStudysValues)
   EXPECT_DOUBLE_EQ(lmp.equal("v_e_base_glass"), 0.91);
   EXPECT_DOUBLE_EQ(lmp.equal("v_e_wall_aluminium"), 0.79);
   EXPECT_DOUBLE_EQ(lmp.equal("v_e_wall_acetal_taped"), 0.62);
+  // Friction (Walton's model; sources in the files' headers).
+  EXPECT_DOUBLE_EQ(lmp.equal("v_mu_glass_glass"), 0.092);
+  EXPECT_DOUBLE_EQ(lmp.equal("v_beta0_glass_glass"), 0.21);
+  EXPECT_DOUBLE_EQ(lmp.equal("v_mu_base_glass"), 0.092);
+  EXPECT_DOUBLE_EQ(lmp.equal("v_beta0_base_glass"), 0.21);
+  EXPECT_DOUBLE_EQ(lmp.equal("v_mu_wall_aluminium"), 0.10);
+  EXPECT_DOUBLE_EQ(lmp.equal("v_mu_wall_acetal_taped"), 0.10);
+}
+
+// The matched tangential model: k_t = 2/7 k_n of the contact file and
+// x_gamma_t = 2/7 (tests/lammps/test_oblique_impact.cpp measures that it
+// follows Walton's model with beta0 = e).
+TEST(Potentials, MatchedFrictionFollowsTheContactStiffness)
+{
+  LammpsSession lmp;
+  lmp.run(include("glass_beads_5mm.lmp") + include("glass_base.lmp") + include("hooke_2pct.lmp") +
+          include("friction_matched.lmp"));
+  EXPECT_NEAR(lmp.equal("v_tangential_stiffness"), 2.0 / 7.0 * lmp.equal("v_contact_stiffness"),
+              1e-12 * lmp.equal("v_contact_stiffness"));
+  EXPECT_NEAR(lmp.equal("v_tangential_x_gamma"), 2.0 / 7.0, 1e-15);
+  // The words of a frictional base from the files are accepted.
+  lmp.run(annulus_test::granular_box(0.05, -0.01, 0.05, lmp.equal("v_contact_stiffness"),
+                                     lmp.equal("v_e_glass_glass"),
+                                     lmp.equal("v_contact_timestep")) +
+          "create_atoms 1 single 0 0 0.01\n"
+          "set type 1 diameter ${grain_diameter} mass ${grain_mass}\n"
+          "fix base all annulus/base granular hooke ${contact_stiffness} ${e_base_glass} "
+          "tangential linear_history ${tangential_stiffness} ${tangential_x_gamma} "
+          "${mu_base_glass} drive sawtooth 0 50\n"
+          "run 10");
 }
 
 TEST(Potentials, ContactFilesNeedTheGrainsFileFirst)

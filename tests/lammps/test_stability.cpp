@@ -247,3 +247,39 @@ TEST(FixOrder, ForceFixesDefinedAfterTheBoundaryFixesAreWarnedOf)
 }
 
 }    // namespace
+
+namespace {
+
+// Friction acts through torques: a frictional boundary model without an
+// integrator of the spins is told so once; with fix nve/sphere, or without
+// friction, nothing is said.
+std::string rotation_warnings(const std::string &integrator, const std::string &tangential)
+{
+  std::string box = annulus_test::granular_box(0.1, -0.05, 0.1, 1e5, 0.91, 5e-6, false);
+  const std::string sphere = "fix integrate all nve/sphere";
+  const std::size_t at = box.find(sphere);
+  if (at != std::string::npos) box.replace(at, sphere.size(), "fix integrate all " + integrator);
+  return annulus_test::warnings_of(box +
+                                   "create_atoms 1 single 0.045 0 0.05 units box\n"
+                                   "set atom 1 diameter 0.005\nset atom 1 mass 1.874e-4\n"
+                                   "fix surface all annulus/wall granular hooke 1e5 0.79 " +
+                                   tangential + " inner 0.0175 outer 0.0725\nrun 0");
+}
+
+TEST(RotationWarning, FrictionWithoutASpinIntegratorIsTold)
+{
+  const std::string friction = "tangential linear_history 28571 0.2857 0.1";
+  const std::string plain_nve = rotation_warnings("nve", friction);
+  EXPECT_EQ(count_of(plain_nve, "WARNING"), 1) << plain_nve;
+  EXPECT_NE(plain_nve.find("no fix integrates the grains' rotation: use fix nve/sphere"),
+            std::string::npos)
+      << plain_nve;
+  EXPECT_EQ(rotation_warnings("nve/sphere", friction), "");
+  EXPECT_EQ(rotation_warnings("nve", "tangential linear_nohistory 0 0"), "");
+  EXPECT_NE(rotation_warnings("nve", "rolling sds 1000 10 0.05 tangential linear_history 28571 "
+                                     "0.2857 0.1")
+                .find("exerts torques"),
+            std::string::npos);
+}
+
+}    // namespace

@@ -289,8 +289,11 @@ def lammps_budget(rows: list[Row], t_eq: float, boundaries: list[float],
     key = lambda name: (lambda r: r[name])
     # pair_style granular does not tally the grain-grain dissipation: it
     # closes the balance (the elastic energy stored in contacts is neglected).
+    # The rotational energy (c_rotational, in inputs since friction) is part
+    # of the kinetic one.
     grain = lambda r: (r["f_base[3]"] - r["f_base[4]"] - r["f_walls[1]"] - r["f_walls[2]"]
-                       - r["f_walls[3]"] - r["c_kinetic"] - r["v_potential"])
+                       - r["f_walls[3]"] - r["c_kinetic"] - r.get("c_rotational", 0.0)
+                       - r["v_potential"])
     return budget(rows, lambda r: t_eq + r["Time"],
                   {"work": key("f_base[3]"), "base": key("f_base[4]"),
                    "inner": key("f_walls[1]"), "outer": key("f_walls[2]"),

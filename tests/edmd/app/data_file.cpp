@@ -112,8 +112,9 @@ void write_data_file(const std::string &path, const EngineConfig &config,
   }
   std::fprintf(f, "\nVelocities\n\n");
   for (size_t i = 0; i < particles.size(); i++)
-    std::fprintf(f, "%zu %.17g %.17g %.17g 0 0 0\n", i + 1, particles[i].vx, particles[i].vy,
-                 particles[i].vz);
+    std::fprintf(f, "%zu %.17g %.17g %.17g %.17g %.17g %.17g\n", i + 1, particles[i].vx,
+                 particles[i].vy, particles[i].vz, particles[i].wx, particles[i].wy,
+                 particles[i].wz);
   out.commit();
 }
 
@@ -192,6 +193,11 @@ DataFileGrains read_data_file(const std::string &path)
       p.vx = in.number(words[1]);
       p.vy = in.number(words[2]);
       p.vz = in.number(words[3]);
+      if (words.size() == 7) {
+        p.wx = in.number(words[4]);
+        p.wy = in.number(words[5]);
+        p.wz = in.number(words[6]);
+      }
     }
   }
   if (atoms < 0) throw InputError(path + ": no 'N atoms' header line");

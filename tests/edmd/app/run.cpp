@@ -666,6 +666,16 @@ namespace {
                   " x " + format_number(c.box[2]) + " m restitution grain " +
                   format_number(c.e_grain));
     }
+    if (c.rotation()) {
+      std::string line = "friction (mu, beta0)";
+      for (const ContactKind &k : kContactKinds) {
+        const Roughness &r = c.*k.roughness;
+        if (r.rough())
+          line += std::string(" ") + k.name + " " + format_number(r.friction) + " " +
+                  format_number(r.tangential_restitution);
+      }
+      log.comment(line + ", smooth elsewhere; inertia " + format_number(c.inertia));
+    }
     log.comment("tc " + format_number(c.tc) + " s; start " + format_number(engine.time()) +
                 " s, equilibration until " + format_number(scene.run.equilibration) + " s, end " +
                 format_number(scene.run.end_time()) + " s");
@@ -676,8 +686,18 @@ namespace {
   // the largest overlap and the energy balance.
   void write_end_notes(RunLog &log, const Engine &engine)
   {
-    for (const ContactSummary &c : contact_summaries(engine.tallies(), engine.config()))
+    const EngineConfig &config = engine.config();
+    for (const ContactSummary &c : contact_summaries(engine.tallies(), config))
       log.comment(contact_line(c));
+    // Rough kinds: the collisions given a tangential impulse, the share of
+    // them that slid (at the Coulomb limit) and the energy they took.
+    for (const ContactKind &k : kContactKinds) {
+      const ContactTally &t = engine.tallies().*k.tally;
+      if (!(config.*k.roughness).rough() || t.collisions == 0) continue;
+      log.comment(std::string("friction ") + k.name + ": rough " + std::to_string(t.rough) +
+                  " sliding " + format_number(t.sliding_share()) + " tangential_dissipated " +
+                  format_number(t.tangential_dissipated) + " J");
+    }
     log.comment("end: " + std::to_string(engine.tallies().events) +
                 " events, largest overlap seen " + format_number(engine.max_overlap_seen()) +
                 " sigma, energy balance residual " + format_number(engine.energy_residual()));

@@ -351,6 +351,37 @@ namespace {
     c.e_lid = s.has("lid") ? coefficient("lid") : 1.0;
   }
 
+  // Rough grains (docs/physics.rst section 8): friction.KIND.mu and
+  // friction.KIND.beta0 for each kind of contact, smooth where absent.
+  void read_friction(const Section &s, const Section &grains, EngineConfig &c)
+  {
+    const bool annulus = c.domain == Domain::Annulus;
+    if (annulus)
+      s.allow_only({"grain", "base", "inner", "outer", "lid"});
+    else
+      s.allow_only({"grain"});
+    for (const ContactKind &k : kContactKinds) {
+      const std::string key = k.tally == &Tallies::grain ? "grain" : k.name;
+      if (!s.has(key)) continue;
+      const Section contact = s.section(key);
+      contact.allow_only({"mu", "beta0"});
+      Roughness &r = c.*k.roughness;
+      r.friction = contact.non_negative("mu", Kind::Plain, 0.0);
+      if (!std::isfinite(r.friction)) contact.fail("mu", "must be finite");
+      if (!contact.has("beta0"))
+        contact.fail_missing("beta0", "the tangential restitution at sticking, in [-1, 1]");
+      r.tangential_restitution = contact.number("beta0");
+      if (!(r.tangential_restitution >= -1.0 && r.tangential_restitution <= 1.0))
+        contact.fail("beta0", "must lie in [-1, 1] (-1: smooth, 1: perfectly rough)");
+    }
+    c.inertia = grains.number("inertia", Kind::Plain, 0.4);
+    if (c.rotation() && !(c.inertia > 0.0 && std::isfinite(c.inertia)))
+      grains.fail("inertia", "must be > 0: friction turns the grains, which needs their moment "
+                             "of inertia I = inertia m (sigma/2)^2 (0.4 for a solid sphere)");
+    if (c.rotation() && c.inertia > 2.0 / 3.0)
+      grains.fail("inertia", "must be at most 2/3 (a thin spherical shell)");
+  }
+
   // Output file names: absent keys take their default, 'none' disables one.
   std::string output_path(const Section &s, const std::string &key, const std::string &fallback,
                           const std::string &directory)
@@ -802,13 +833,13 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
   EngineConfig &c = scene.engine;
   Scales scales;
   const Section top(source, scales, root, "");
-  top.allow_only({"description", "grains", "domain", "gravity", "drive", "restitution", "tc",
-                  "seed", "initial", "run", "binning", "rolls", "output"});
+  top.allow_only({"description", "grains", "domain", "gravity", "drive", "restitution", "friction",
+                  "tc", "seed", "initial", "run", "binning", "rolls", "output"});
   const std::string scene_dir = std::filesystem::path(path).parent_path().string();
 
   // Grains first: sigma is the unit of the lengths given in diameters.
   const Section grains = top.section("grains");
-  grains.allow_only({"diameter", "mass", "density", "count", "packing_fraction"});
+  grains.allow_only({"diameter", "mass", "density", "count", "packing_fraction", "inertia"});
   read_grain_properties(grains, scene, scales);
   const Section domain = top.section("domain");
   read_domain(domain, source, scales, scene);
@@ -831,6 +862,7 @@ Scene load_scene(const std::string &path, const std::vector<Override> &overrides
 
   if (!top.has("restitution")) top.fail_missing("restitution");
   read_restitution(top.section("restitution"), c);
+  read_friction(top.section("friction"), grains, c);
 
   if (top.has("tc") && !(top.node("tc").IsScalar() && top.node("tc").Scalar() == "default")) {
     c.tc = top.non_negative("tc", Kind::Time, 0.0);

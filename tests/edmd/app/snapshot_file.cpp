@@ -19,6 +19,7 @@ namespace {
   constexpr const char *kMagic1 = "annulus-edmd snapshot 1";
   constexpr const char *kMagic2 = "annulus-edmd snapshot 2";
   constexpr const char *kMagic3 = "annulus-edmd snapshot 3";
+  constexpr const char *kMagic4 = "annulus-edmd snapshot 4";
   // No sane grid has more (the scene allows 10^7 bins of 13 values).
   constexpr std::uint64_t kMaxWindowValues = 1000000000;
 
@@ -26,7 +27,8 @@ namespace {
   // 2 hold the collisions and the dissipation of each kind and one total of
   // TC-elastic collisions (not read back: the impact statistics, TC counts
   // included, start at a restart from such a file); format 3 each kind's
-  // whole ContactTally.
+  // whole ContactTally but its rough-contact counts, which format 4 adds
+  // (with the grains' spins).
   template <class Tallies_, class Count, class Energy>
   void for_each_tally(int format, Tallies_ &t, Count count, Energy energy)
   {
@@ -52,6 +54,13 @@ namespace {
       auto &c = t.*k.tally;
       for (auto *e : {&c.dissipated, &c.impact_energy, &c.rebound_energy, &c.restitution_excess})
         energy(*e);
+    }
+    if (format < 4) return;
+    for (const ContactKind &k : kContactKinds) {
+      auto &c = t.*k.tally;
+      count(c.rough);
+      count(c.sliding);
+      energy(c.tangential_dissipated);
     }
   }
 
@@ -147,7 +156,7 @@ namespace {
   {
     std::fputs(name, f);
     for_each_tally(
-        3, t, [&](std::uint64_t c) { std::fprintf(f, " %" PRIu64, c); },
+        4, t, [&](std::uint64_t c) { std::fprintf(f, " %" PRIu64, c); },
         [&](double e) { std::fprintf(f, " %a", e); });
     std::fputs("\n", f);
   }
@@ -166,14 +175,14 @@ void write_snapshot(const std::string &path, const SnapshotFile &file)
   const Snapshot &s = file.state;
   OutputFile out(path);
   std::FILE *f = out.get();
-  std::fprintf(f, "%s\ngrains %s %a %a\ntime %a\n", kMagic3,
+  std::fprintf(f, "%s\ngrains %s %a %a\ntime %a\n", kMagic4,
                file.domain == Domain::PeriodicBox ? "box" : "annulus", file.diameter, file.mass,
                s.time);
   print_tallies(f, "tallies", s.tallies);
   std::fprintf(f, "max_overlap %a\nparticles %zu\n", s.max_overlap_seen, s.particles.size());
   for (const auto &p : s.particles)
-    std::fprintf(f, "%a %a %a %a %a %a %a %a %" PRIu64 "\n", p.x, p.y, p.z, p.vx, p.vy, p.vz,
-                 p.t_local, p.t_last_collision, p.collisions);
+    std::fprintf(f, "%a %a %a %a %a %a %a %a %" PRIu64 " %a %a %a\n", p.x, p.y, p.z, p.vx, p.vy,
+                 p.vz, p.t_local, p.t_last_collision, p.collisions, p.wx, p.wy, p.wz);
   if (file.fields) {
     const FieldWindowState &w = *file.fields;
     std::fprintf(f, "fields %s\nwindow %lld %d %zu %zu %zu\n", w.signature.c_str(), w.samples,
@@ -263,7 +272,7 @@ namespace {
     overlap.end();
   }
 
-  void read_particles(SnapshotLines &lines, Snapshot &s)
+  void read_particles(SnapshotLines &lines, int format, Snapshot &s)
   {
     Fields header = lines.next();
     header.expect("particles");
@@ -280,6 +289,8 @@ namespace {
       const std::string last = f.peek();
       p.t_last_collision = f.real();
       p.collisions = f.count();
+      if (format >= 4)
+        for (double *w : {&p.wx, &p.wy, &p.wz}) *w = f.finite("a spin");
       f.end();
       const std::string particle = "particle " + std::to_string(i) + ": ";
       if (p.t_local > s.time)
@@ -341,15 +352,19 @@ SnapshotFile read_snapshot_file(const std::string &path)
   SnapshotLines lines(path);
   const bool empty = !lines.read();
   const std::string &magic = lines.text();
-  const int format = magic == kMagic1 ? 1 : magic == kMagic2 ? 2 : magic == kMagic3 ? 3 : 0;
+  const int format = magic == kMagic1   ? 1
+                     : magic == kMagic2 ? 2
+                     : magic == kMagic3 ? 3
+                     : magic == kMagic4 ? 4
+                                        : 0;
   if (empty || format == 0)
-    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1, 2 or 3 (got '" +
+    throw InputError(path + ":1: not an annulus-edmd snapshot of format 1 to 4 (got '" +
                      (empty ? std::string() : magic) + "')");
   SnapshotFile file;
   Snapshot &s = file.state;
   if (format >= 2) read_grains_line(lines, file);
   read_engine_lines(lines, format, s);
-  read_particles(lines, s);
+  read_particles(lines, format, s);
   if (format == 1) {
     lines.expect_end("the last particle");
     return file;

@@ -1,14 +1,14 @@
 // Snapshot files: the engine's whole state (Snapshot) as text with every
 // double in C99 hexadecimal notation, so that a restart continues bitwise,
 // with the grains it belongs to and the averaging window of the fields.
-// Format 3 (docs/annulus_edmd.rst, "Snapshot"):
-//   annulus-edmd snapshot 3
+// Format 4 (docs/annulus_edmd.rst, "Snapshot"):
+//   annulus-edmd snapshot 4
 //   grains <annulus|box> <diameter> <mass>
 //   time <t>
 //   tallies <counts> <energies>          (snapshot_file.cpp, for_each_tally)
 //   max_overlap <largest overlap seen, sigma>
 //   particles <N>
-//   <x y z vx vy vz t_local t_last_collision collisions>   N lines
+//   <x y z vx vy vz t_local t_last_collision collisions wx wy wz>   N lines
 //   [fields <signature>                  the averaging window, when sampled
 //    window <samples> <samples_in_block> <values per block> <blocks> <sectors>
 //    window_tallies <counts> <energies>  the tallies at the window's start
@@ -16,7 +16,8 @@
 //    block <values>                      one line per complete block
 //    sectors <values>]                   when there are sectors
 //   end
-// Format 2 files (tallies without the impact statistics, no window_tallies)
+// Format 3 files (no spins, tallies without the rough-contact counts),
+// format 2 files (tallies without the impact statistics, no window_tallies)
 // and format 1 files (no grains line, no fields, no end line) are still read.
 #ifndef ANNULUS_EDMD_APP_SNAPSHOT_FILE_H
 #define ANNULUS_EDMD_APP_SNAPSHOT_FILE_H

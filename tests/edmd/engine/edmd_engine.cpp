@@ -47,6 +47,11 @@ double ContactTally::graze_share() const
   return collisions ? static_cast<double>(grazes) / static_cast<double>(collisions) : 0.0;
 }
 
+double ContactTally::sliding_share() const
+{
+  return rough ? static_cast<double>(sliding) / static_cast<double>(rough) : 0.0;
+}
+
 ContactTally ContactTally::since(const ContactTally &start) const
 {
   ContactTally d;
@@ -58,6 +63,9 @@ ContactTally ContactTally::since(const ContactTally &start) const
   d.impact_energy = impact_energy - start.impact_energy;
   d.rebound_energy = rebound_energy - start.rebound_energy;
   d.restitution_excess = restitution_excess - start.restitution_excess;
+  d.rough = rough - start.rough;
+  d.sliding = sliding - start.sliding;
+  d.tangential_dissipated = tangential_dissipated - start.tangential_dissipated;
   return d;
 }
 
@@ -208,6 +216,12 @@ Snapshot Engine::snapshot() const
     q.t_local = p.t;
     q.t_last_collision = impl_->grains[i].t_last_collision;
     q.collisions = p.collisions;
+    if (!impl_->spin.empty()) {
+      const Spin &w = impl_->spin[i];
+      q.wx = w.x;
+      q.wy = w.y;
+      q.wz = w.z;
+    }
   }
   return s;
 }
@@ -215,6 +229,11 @@ Snapshot Engine::snapshot() const
 double Engine::kinetic_energy() const
 {
   return impl_->kinetic();
+}
+
+double Engine::rotational_energy() const
+{
+  return impl_->rotational();
 }
 
 double Engine::potential_energy() const

@@ -1,5 +1,5 @@
-// The reference event-driven engine for smooth inelastic hard spheres in the
-// vibrated annulus (docs/physics.rst sections 3, 4 and 7): the interface shared by
+// The reference event-driven engine for inelastic hard spheres, smooth or
+// rough, in the vibrated annulus (docs/physics.rst sections 3, 4, 7 and 8): the interface shared by
 // the engine (tests/edmd/engine) and its front end (tests/edmd/app).
 // Units are those of the caller (SI in scene files); gravity is along -z.
 #ifndef ANNULUS_EDMD_ENGINE_H
@@ -23,6 +23,17 @@ namespace annulus::edmd {
 enum class Domain {
   Annulus,       // coaxial walls about a vertical axis, driven base, optional lid
   PeriodicBox    // bulk tests: periodic box [0, L)^3, no walls, no base
+};
+
+// The tangential half of a collision rule, Walton's (docs/physics.rst
+// section 8): the tangential velocity of the contact points is reversed by
+// beta = min(tangential_restitution, -1 + friction (1 + 1/q) J_n / (m_eff |g_t|)),
+// sticking below the Coulomb limit and sliding at it. friction 0 (or a
+// tangential restitution of -1) is the smooth, frictionless contact.
+struct Roughness {
+  double friction = 0.0;                   // Coulomb coefficient mu >= 0
+  double tangential_restitution = -1.0;    // beta_0 in [-1, 1]
+  bool rough() const { return friction > 0.0 && tangential_restitution > -1.0; }
 };
 
 struct EngineConfig {
@@ -50,9 +61,15 @@ struct EngineConfig {
 
   // Restitution coefficients (values above 1 accepted at the boundaries).
   double e_grain = 0.91, e_base = 0.91, e_inner = 0.79, e_outer = 0.79, e_lid = 1.0;
+  // Friction of each kind of contact (all smooth by default). With any rough
+  // kind the engine follows the grains' spins; rotation needs inertia > 0.
+  Roughness rough_grain, rough_base, rough_inner, rough_outer, rough_lid;
+  // Moment of inertia I = inertia m (sigma/2)^2: 2/5 for a solid sphere.
+  double inertia = 0.4;
+  bool rotation() const;    // any kind of contact is rough
 
-  // TC model: a collision is elastic when either partner (a boundary never
-  // counts as a partner) collided less than tc ago. 0 disables it.
+  // TC model: a collision is elastic (and smooth) when either partner (a
+  // boundary never counts as a partner) collided less than tc ago. 0 disables it.
   double tc = 0.0;    // the engine documents and applies its default when negative
 
   // Guards of a run (docs/annulus_edmd.rst, "Stress runs and failure modes"):
@@ -94,6 +111,7 @@ class RunFailure : public std::runtime_error {
 // t_local (a particle is advanced only when an event touches it).
 struct ParticleState {
   double x, y, z, vx, vy, vz;
+  double wx = 0.0, wy = 0.0, wz = 0.0;    // angular velocity (kept only when rough)
   double t_local = 0.0;
   // The TC model's clock: the last collision of any kind; -inf: never.
   double t_last_collision = -std::numeric_limits<double>::infinity();
@@ -113,8 +131,13 @@ struct ContactTally {
   // ever-shorter chords, or lying on the base.
   std::uint64_t grazes = 0;
   std::uint64_t tc_elastic = 0;    // made elastic by the TC model (when e != 1)
-  // Kinetic energy lost (negative when a restitution above 1 injects it)
+  // Kinetic energy lost (negative when a restitution above 1 injects it),
+  // the tangential losses of rough contacts included
   double dissipated = 0.0;
+  // Rough contacts: the collisions given a tangential impulse, those of them
+  // at the Coulomb limit (sliding), and the energy the tangential impulses took.
+  std::uint64_t rough = 0, sliding = 0;
+  double tangential_dissipated = 0.0;
   // Sums over the impacts of the normal kinetic energy before and after
   // (1/2 m_eff u^2, m_eff = m at a boundary, m / 2 between grains), and of
   // the excess of the rebound ratio u_after / u_before over the configured
@@ -129,6 +152,7 @@ struct ContactTally {
   double collision_weighted_restitution(double configured) const;
   double tc_elastic_share() const;    // of the impacts (0 without)
   double graze_share() const;         // of the collisions (0 without)
+  double sliding_share() const;       // of the rough collisions (0 without)
   ContactTally since(const ContactTally &start) const;
 };
 
@@ -154,12 +178,21 @@ struct ContactKind {
   const char *name;
   ContactTally Tallies::*tally;
   double EngineConfig::*restitution;
+  Roughness EngineConfig::*roughness;
 };
-inline constexpr ContactKind kContactKinds[] = {{"grains", &Tallies::grain, &EngineConfig::e_grain},
-                                                {"base", &Tallies::base, &EngineConfig::e_base},
-                                                {"inner", &Tallies::inner, &EngineConfig::e_inner},
-                                                {"outer", &Tallies::outer, &EngineConfig::e_outer},
-                                                {"lid", &Tallies::lid, &EngineConfig::e_lid}};
+inline constexpr ContactKind kContactKinds[] = {
+    {"grains", &Tallies::grain, &EngineConfig::e_grain, &EngineConfig::rough_grain},
+    {"base", &Tallies::base, &EngineConfig::e_base, &EngineConfig::rough_base},
+    {"inner", &Tallies::inner, &EngineConfig::e_inner, &EngineConfig::rough_inner},
+    {"outer", &Tallies::outer, &EngineConfig::e_outer, &EngineConfig::rough_outer},
+    {"lid", &Tallies::lid, &EngineConfig::e_lid, &EngineConfig::rough_lid}};
+
+inline bool EngineConfig::rotation() const
+{
+  for (const ContactKind &k : kContactKinds)
+    if ((this->*k.roughness).rough()) return true;
+  return false;
+}
 
 // The kinds the configuration has (grains always; the base and the outer
 // wall in the annulus, the inner wall with a radius > 0, the lid when finite)
@@ -217,8 +250,9 @@ class Engine {
   ParticleState state_of(std::size_t i) const;
   Snapshot snapshot() const;
 
-  double kinetic_energy() const;      // at time()
-  double potential_energy() const;    // m g z summed, at time()
+  double kinetic_energy() const;       // at time(), rotation included
+  double rotational_energy() const;    // at time() (0 when smooth)
+  double potential_energy() const;     // m g z summed, at time()
   // Largest overlap (in units of sigma) seen at any processed event.
   double max_overlap_seen() const;
   // TC default used when EngineConfig::tc < 0: in the annulus

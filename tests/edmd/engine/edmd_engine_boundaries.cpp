@@ -157,9 +157,11 @@ double Engine::Impl::sine_base_time(const Motion &p, double t_start, double &spe
 // at least at floor_speed, with the boundary's restitution e or, when the
 // TC model makes the collision elastic, 1; records it in `tally`. Returns
 // the dissipated energy.
-double Engine::Impl::reflect(Motion &p, double nx, double ny, double nz, double boundary_speed,
-                             double e, bool elastic, double floor_speed, ContactTally &tally)
+double Engine::Impl::reflect(int i, double nx, double ny, double nz, double boundary_speed,
+                             double e, bool elastic, double floor_speed, const Roughness &roughness,
+                             ContactTally &tally)
 {
+  Motion &p = motion[i];
   const double u = p.vx * nx + p.vy * ny + p.vz * nz - boundary_speed;    // < 0: approaching
   double u_after = -(elastic ? 1.0 : e) * u;
   const bool grazing = u_after < floor_speed;
@@ -168,15 +170,87 @@ double Engine::Impl::reflect(Motion &p, double nx, double ny, double nz, double 
   p.vx += dv * nx;
   p.vy += dv * ny;
   p.vz += dv * nz;
-  const double lost = 0.5 * mass * (u * u - u_after * u_after);
+  double lost = 0.5 * mass * (u * u - u_after * u_after);
   ++tally.collisions;
-  tally.dissipated += lost;
   if (grazing) {
     ++tally.grazes;
   } else {
     if (elastic && e != 1.0) ++tally.tc_elastic;
     record_impact(tally, mass, -u, u_after, e);
   }
+  if (!spin.empty() && !elastic && roughness.rough()) {
+    const double n[3] = {nx, ny, nz};
+    lost += rough_impulse(i, -1, n, dv, roughness, tally);
+  }
+  tally.dissipated += lost;
+  return lost;
+}
+
+double Engine::Impl::rough_impulse(int i, int j, const double n[3], double normal_impulse,
+                                   const Roughness &roughness, ContactTally &tally)
+{
+  // Contact-point velocity of grain i relative to its partner: v - h w x n
+  // at a boundary (contact at -h n), v_i - v_j + h (w_i + w_j) x n between
+  // grains (contact at +h n from i). The normal velocity of a boundary has
+  // no tangential part.
+  Motion &a = motion[i];
+  Spin &wa = spin[i];
+  const bool pair = j >= 0;
+  double w[3] = {wa.x, wa.y, wa.z}, g[3] = {a.vx, a.vy, a.vz};
+  if (j >= 0) {
+    const Motion &b = motion[j];
+    const Spin &wb = spin[j];
+    w[0] = -(w[0] + wb.x);
+    w[1] = -(w[1] + wb.y);
+    w[2] = -(w[2] + wb.z);
+    g[0] -= b.vx;
+    g[1] -= b.vy;
+    g[2] -= b.vz;
+  }
+  g[0] -= half_sigma * (w[1] * n[2] - w[2] * n[1]);
+  g[1] -= half_sigma * (w[2] * n[0] - w[0] * n[2]);
+  g[2] -= half_sigma * (w[0] * n[1] - w[1] * n[0]);
+  const double gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+  const double gt[3] = {g[0] - gn * n[0], g[1] - gn * n[1], g[2] - gn * n[2]};
+  const double speed = std::sqrt(gt[0] * gt[0] + gt[1] * gt[1] + gt[2] * gt[2]);
+  ++tally.rough;
+  if (!(speed > 0.0)) return 0.0;
+  // The tangential impulse per unit mass on i is -(1 + beta) s g_t, with
+  // s = q / (1 + q) at a boundary and half of it between grains; Coulomb
+  // bounds it by mu times the normal one.
+  const double share = pair ? 0.5 * tangential_share : tangential_share;
+  const double coulomb = -1.0 + roughness.friction * normal_impulse / (share * speed);
+  double beta = roughness.tangential_restitution;
+  if (coulomb < beta) {
+    beta = coulomb;
+    ++tally.sliding;
+  }
+  const double k = (1.0 + beta) * share;
+  const double p[3] = {-k * gt[0], -k * gt[1], -k * gt[2]};
+  // Spin change: (+-h n) x (m p) / I = +-(n x p) / (q h), the same for both
+  // grains of a pair (their contact points sit at +h n and -h n, with
+  // opposite impulses).
+  const double turn = (pair ? 1.0 : -1.0) / (inertia * half_sigma);
+  const double dw[3] = {turn * (n[1] * p[2] - n[2] * p[1]), turn * (n[2] * p[0] - n[0] * p[2]),
+                        turn * (n[0] * p[1] - n[1] * p[0])};
+  a.vx += p[0];
+  a.vy += p[1];
+  a.vz += p[2];
+  wa.x += dw[0];
+  wa.y += dw[1];
+  wa.z += dw[2];
+  if (j >= 0) {
+    Motion &b = motion[j];
+    Spin &wb = spin[j];
+    b.vx -= p[0];
+    b.vy -= p[1];
+    b.vz -= p[2];
+    wb.x += dw[0];
+    wb.y += dw[1];
+    wb.z += dw[2];
+  }
+  const double lost = 0.5 * mass * share * (1.0 - beta * beta) * speed * speed;
+  tally.tangential_dissipated += lost;
   return lost;
 }
 
@@ -215,12 +289,14 @@ void Engine::Impl::collide_boundary(int i, double t)
     note_overlap(inner ? inner_contact - r : r - outer_contact, i, -1, g.kind);
     ContactTally &tally = inner ? tallies.inner : tallies.outer;
     const double e = inner ? cfg.e_inner : cfg.e_outer;
-    reflect(p, nx, ny, 0.0, 0.0, e, elastic, floor_speed, tally);
+    reflect(i, nx, ny, 0.0, 0.0, e, elastic, floor_speed, inner ? cfg.rough_inner : cfg.rough_outer,
+            tally);
     break;
   }
   case Kind::Lid:
     note_overlap(p.z - lid_contact, i, -1, Kind::Lid);
-    reflect(p, 0.0, 0.0, -1.0, 0.0, cfg.e_lid, elastic, min_separation_speed, tallies.lid);
+    reflect(i, 0.0, 0.0, -1.0, 0.0, cfg.e_lid, elastic, min_separation_speed, cfg.rough_lid,
+            tallies.lid);
     break;
   case Kind::Base: {
     const double depth = base_height(t) + half_sigma - p.z;
@@ -230,9 +306,14 @@ void Engine::Impl::collide_boundary(int i, double t)
     // depth against the largest relative acceleration.
     const double escape = 2.0 * std::sqrt(2.0 * base_acceleration_bound * std::max(depth, 0.0));
     const double ke_before = 0.5 * mass * p.vz * p.vz;
-    const double lost = reflect(p, 0.0, 0.0, 1.0, g.base_speed, cfg.e_base, elastic,
-                                std::max(min_separation_speed, escape), tallies.base);
-    tallies.work_base += 0.5 * mass * p.vz * p.vz - ke_before + lost;
+    const double tangential_before = tallies.base.tangential_dissipated;
+    const double lost =
+        reflect(i, 0.0, 0.0, 1.0, g.base_speed, cfg.e_base, elastic,
+                std::max(min_separation_speed, escape), cfg.rough_base, tallies.base);
+    // The base moves along its normal: only the normal impulse works
+    // (the tangential one changes no vertical speed and dissipates its own loss).
+    const double tangential_lost = tallies.base.tangential_dissipated - tangential_before;
+    tallies.work_base += 0.5 * mass * p.vz * p.vz - ke_before + lost - tangential_lost;
     break;
   }
   default:

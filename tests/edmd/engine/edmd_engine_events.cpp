@@ -350,7 +350,8 @@ void Engine::Impl::collide_pair(int ia, int ib, double t)
   const double approach = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny + (a.vz - b.vz) * nz;
   ContactTally &tally = tallies.grain;
   double e = cfg.e_grain;
-  if (tc_elastic(grains[ia], t) || tc_elastic(grains[ib], t)) {
+  const bool elastic = tc_elastic(grains[ia], t) || tc_elastic(grains[ib], t);
+  if (elastic) {
     if (e != 1.0) ++tally.tc_elastic;
     e = 1.0;
   }
@@ -365,6 +366,10 @@ void Engine::Impl::collide_pair(int ia, int ib, double t)
     tally.dissipated += 0.25 * mass * (1.0 - e * e) * approach * approach;
     tallies.grain_virial += mass * j * r;
     record_impact(tally, 0.5 * mass, approach, e * approach, cfg.e_grain);
+    if (!spin.empty() && !elastic && cfg.rough_grain.rough()) {
+      const double n[3] = {nx, ny, nz};
+      tally.dissipated += rough_impulse(ia, ib, n, j, cfg.rough_grain, tally);
+    }
   }
   ++tally.collisions;
   after_collision(ia, t, Kind::Pair, ib);

@@ -10,8 +10,8 @@ namespace annulus::edmd {
 const char *Engine::Impl::domain_problem(const ParticleState &s, const Motion &m,
                                          double tolerance) const
 {
-  if (!std::isfinite(s.x + s.y + s.z + s.vx + s.vy + s.vz))
-    return "has a position or velocity that is not finite";
+  if (!std::isfinite(s.x + s.y + s.z + s.vx + s.vy + s.vz + s.wx + s.wy + s.wz))
+    return "has a position, velocity or spin that is not finite";
   if (periodic) {
     // The stored positions (wrapped at every collision), not the
     // extrapolated ones, which state_at wraps.
@@ -72,7 +72,14 @@ double Engine::Impl::kinetic() const
     const double vz = p.vz - gravity * (time - p.t);
     sum += p.vx * p.vx + p.vy * p.vy + vz * vz;
   }
-  return 0.5 * mass * sum;
+  return 0.5 * mass * sum + rotational();
+}
+
+double Engine::Impl::rotational() const
+{
+  double sum = 0.0;
+  for (const Spin &w : spin) sum += w.x * w.x + w.y * w.y + w.z * w.z;
+  return 0.5 * inertia * mass * half_sigma * half_sigma * sum;
 }
 
 double Engine::Impl::potential() const

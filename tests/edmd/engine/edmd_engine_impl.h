@@ -67,6 +67,12 @@ namespace engine_internal {
     std::uint64_t collisions;
   };
 
+  // Angular velocity of a grain, kept only when some contact is rough: free
+  // flight exerts no torque, so only collisions read and change it.
+  struct Spin {
+    double x, y, z;
+  };
+
   // The bookkeeping of a grain: its calendar entry's contents and its cell.
   struct Grain {
     double t_last_collision;
@@ -218,6 +224,10 @@ struct Engine::Impl {
 
   std::vector<Motion> motion;
   std::vector<Grain> grains;
+  std::vector<Spin> spin;    // empty when every contact is smooth
+  // I / (m (sigma/2)^2) and the tangential impulse factor q / (1 + q) of a
+  // grain on a boundary (half of it between two grains).
+  double inertia = 0.4, tangential_share = 0.0;
   EventHeap heap;
 
   // Neighbouring coordinates along an axis of a wrapped coordinate c: up to
@@ -509,8 +519,16 @@ struct Engine::Impl {
   // moving at boundary_speed along that normal, with restitution e (1 when
   // elastic), leaving the grain separating at least at floor_speed;
   // records the collision in `tally`. Returns the dissipated energy.
-  double reflect(Motion &p, double nx, double ny, double nz, double boundary_speed, double e,
-                 bool elastic, double floor_speed, ContactTally &tally);
+  double reflect(int i, double nx, double ny, double nz, double boundary_speed, double e,
+                 bool elastic, double floor_speed, const Roughness &roughness, ContactTally &tally);
+  // The tangential impulse of a rough contact (Walton's rule, docs/physics.rst
+  // section 8) on grain i against a boundary (j < 0, moving along the unit
+  // normal n, from the boundary into the domain, at boundary_speed) or
+  // between grains i and j (n from i to j); normal_impulse is the normal
+  // velocity change of grain i (of each grain, for a pair), >= 0. Returns
+  // the energy it took.
+  double rough_impulse(int i, int j, const double n[3], double normal_impulse,
+                       const Roughness &roughness, ContactTally &tally);
   // Adds one impact (normal speeds before and after, > 0) to the statistics.
   static void record_impact(ContactTally &tally, double effective_mass, double speed_before,
                             double speed_after, double configured);
@@ -525,7 +543,8 @@ struct Engine::Impl {
   // cells.
   bool find_overlap(const std::vector<ParticleState> &now, double relative, Overlap &found) const;
   std::vector<ParticleState> states_now() const;
-  double kinetic() const;
+  double kinetic() const;    // rotation included
+  double rotational() const;
   double potential() const;
   double energy_residual() const;
   std::string time_text() const;

@@ -16,6 +16,22 @@ void Engine::Impl::validate_config()
     what << names[k] << " = " << e[k] << " must be finite and >= 0";
     require(std::isfinite(e[k]) && e[k] >= 0.0, what.str());
   }
+  for (const ContactKind &k : kContactKinds) {
+    const Roughness &r = c.*k.roughness;
+    std::ostringstream what;
+    what << k.name << " friction = " << r.friction << " must be finite and >= 0";
+    require(std::isfinite(r.friction) && r.friction >= 0.0, what.str());
+    std::ostringstream beta;
+    beta << k.name << " tangential restitution = " << r.tangential_restitution
+         << " must lie in [-1, 1]";
+    require(r.tangential_restitution >= -1.0 && r.tangential_restitution <= 1.0, beta.str());
+  }
+  if (c.rotation()) {
+    std::ostringstream what;
+    what << "rough contacts need the grains' moment of inertia: inertia = " << c.inertia
+         << " must be finite and > 0 (I = inertia m (sigma/2)^2, 0.4 for a solid sphere)";
+    require(std::isfinite(c.inertia) && c.inertia > 0.0, what.str());
+  }
   require(!std::isnan(c.tc), "tc is NaN");
   require(!std::isnan(c.stall_time), "stall_time is NaN");
   require(!std::isnan(c.speed_limit) && c.speed_limit != 0.0, "speed_limit must not be 0 or NaN");
@@ -62,6 +78,8 @@ void Engine::Impl::derive_constants()
   mass = cfg.mass;
   gravity = periodic ? 0.0 : cfg.gravity;
   tc = cfg.tc < 0.0 ? Engine::default_tc(cfg) : cfg.tc;
+  inertia = cfg.inertia;
+  tangential_share = inertia / (1.0 + inertia);
   if (periodic) {
     for (int k = 0; k < 3; ++k) {
       box[k] = cfg.box[k];
@@ -139,6 +157,11 @@ ParticleState Engine::Impl::state_at(int i, double t) const
   s.t_local = t;
   s.t_last_collision = grains[i].t_last_collision;
   s.collisions = q.collisions;
+  if (!spin.empty()) {
+    s.wx = spin[i].x;
+    s.wy = spin[i].y;
+    s.wz = spin[i].z;
+  }
   return s;
 }
 
@@ -157,13 +180,18 @@ void Engine::Impl::load(const std::vector<ParticleState> &states, bool keep_cloc
           "too many particles");
   grains.resize(states.size());
   motion.resize(states.size());
+  const bool rotation = cfg.rotation();
+  spin.assign(rotation ? states.size() : 0, Spin{0.0, 0.0, 0.0});
   for (std::size_t i = 0; i < states.size(); ++i) {
     const ParticleState &s = states[i];
     Grain &p = grains[i];
     Motion &m = motion[i];
-    const double values[] = {s.x, s.y, s.z, s.vx, s.vy, s.vz};
+    const double values[] = {s.x, s.y, s.z, s.vx, s.vy, s.vz, s.wx, s.wy, s.wz};
     for (double v : values)
       if (!std::isfinite(v)) fail(particle_message(i, "non-finite position or velocity"));
+    // Between smooth contacts a spin never changes and couples to nothing:
+    // it is not followed (state_now gives 0).
+    if (rotation) spin[i] = Spin{s.wx, s.wy, s.wz};
     m.x = s.x;
     m.y = s.y;
     m.z = s.z;

@@ -28,3 +28,15 @@ add_test(NAME crosscheck_monolayer
           ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/crosscheck-monolayer)
 set_tests_properties(crosscheck_monolayer PROPERTIES TIMEOUT 600)
+
+# The same with rough grains and boundaries (docs/physics.rst section 8):
+# mu = 0.1 everywhere, beta0 = e of each contact, the values the soft
+# spheres' matched tangential model gives; the same bounds.
+add_test(NAME crosscheck_monolayer_rough
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/crosscheck/test_crosscheck.py
+          ${PROJECT_SOURCE_DIR}/tools/annulus-crosscheck ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/examples/scenes/monolayer.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/crosscheck-monolayer-rough
+          --set "friction.grain={mu: 0.1, beta0: 0.91}" --set "friction.base={mu: 0.1, beta0: 0.91}"
+          --set "friction.inner={mu: 0.1, beta0: 0.79}" --set "friction.outer={mu: 0.1, beta0: 0.79}")
+set_tests_properties(crosscheck_monolayer_rough PROPERTIES TIMEOUT 600)

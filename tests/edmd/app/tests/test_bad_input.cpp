@@ -140,6 +140,25 @@ namespace {
               {"scene.yaml:23:", "run.equilibration in periods needs a drive with amplitude > 0"}},
           BadScene{
               "yaml_syntax", {{"count:", "count: [1, 2"}}, {"scene.yaml:", "YAML syntax error"}},
+          BadScene{"negative_friction",
+                   {{"seed:", "friction: {grain: {mu: -0.1, beta0: 0.2}}"}},
+                   {"scene.yaml:18:", "friction.grain.mu must be >= 0", "(got '-0.1')"}},
+          BadScene{"tangential_restitution_above_one",
+                   {{"seed:", "friction: {outer: {mu: 0.1, beta0: 1.2}}"}},
+                   {"scene.yaml:18:", "friction.outer.beta0 must lie in [-1, 1]", "(got '1.2')"}},
+          BadScene{"tangential_restitution_below_minus_one",
+                   {{"seed:", "friction: {base: {mu: 0.1, beta0: -1.5}}"}},
+                   {"friction.base.beta0 must lie in [-1, 1]", "(got '-1.5')"}},
+          BadScene{"friction_without_tangential_restitution",
+                   {{"seed:", "friction: {grain: {mu: 0.1}}"}},
+                   {"missing key friction.grain.beta0"}},
+          BadScene{"friction_of_an_unknown_contact",
+                   {{"seed:", "friction: {wall: {mu: 0.1, beta0: 0.2}}"}},
+                   {"scene.yaml:18:", "unknown key friction.wall"}},
+          BadScene{"rotation_without_inertia",
+                   {{"count:", "count: 4\n  inertia: 0"},
+                    {"seed:", "friction: {grain: {mu: 0.1, beta0: 0.2}}"}},
+                   {"grains.inertia must be > 0: friction turns the grains", "(got '0')"}},
           BadScene{"restitution_not_a_number",
                    {{"grain:", "grain: yes"}},
                    {"scene.yaml:14:", "restitution.grain must be a number", "(got 'yes')"}},
@@ -387,14 +406,23 @@ namespace {
     // each kind, cell crossings, TC-elastic), 7 energies.
     static constexpr const char *kFormatTwoTallies =
         "tallies 1000 300 40 5 6 0 600 7 0x1p-10 0x1p-12 0x1p-13 0 0x1p-14 0 0x1p-20";
-    // The lines of a format-3 snapshot as format 2 wrote them: the tallies
-    // line of kFormatTwoTallies, no window_tallies line.
+    // The lines of a format-4 snapshot as format 2 wrote them: the tallies
+    // line of kFormatTwoTallies, no window_tallies line, no spins.
     static std::vector<std::string> as_format_two(std::vector<std::string> lines)
     {
       lines[0] = "annulus-edmd snapshot 2";
       std::vector<std::string> out;
+      std::size_t particles = 0;
       for (const std::string &line : lines) {
         if (line.rfind("window_tallies ", 0) == 0) continue;
+        if (particles > 0) {
+          --particles;
+          std::string kept = line;
+          for (int k = 0; k < 3; ++k) kept.resize(kept.rfind(' '));
+          out.push_back(kept);
+          continue;
+        }
+        if (line.rfind("particles ", 0) == 0) particles = std::stoul(line.substr(10));
         out.push_back(line.rfind("tallies ", 0) == 0 ? std::string(kFormatTwoTallies) : line);
       }
       return out;

@@ -134,6 +134,9 @@ namespace {
     s.tallies.base.impact_energy = 1e-9 / 7.0;
     s.tallies.inner.rebound_energy = 5e-324;
     s.tallies.grain_virial = 1e-7;
+    s.tallies.base.rough = 5;
+    s.tallies.base.sliding = 2;
+    s.tallies.base.tangential_dissipated = 1e-11 / 3.0;
     s.max_overlap_seen = 3e-13;
     for (int i = 0; i < 3; i++) {
       ParticleState p{};
@@ -146,6 +149,8 @@ namespace {
       p.t_local = 0.3 - 1e-17 * i;
       p.t_last_collision = i == 0 ? -INFINITY : 0.25;
       p.collisions = 42 + i;
+      p.wx = -1.0 / 3.0;
+      p.wz = 1e-310 * i;    // subnormal
       s.particles.push_back(p);
     }
     write_snapshot(dir + "/s.snapshot", of_grains(s));

@@ -105,7 +105,7 @@ namespace {
     EXPECT_TRUE(is_fifo(files));
     EXPECT_TRUE(is_fifo(log));
     EXPECT_NE(written.find("LAMMPS data file (atom_style sphere"), std::string::npos);
-    EXPECT_NE(written.find("annulus-edmd snapshot 3"), std::string::npos);
+    EXPECT_NE(written.find("annulus-edmd snapshot 4"), std::string::npos);
     EXPECT_NE(logged.find("# end: "), std::string::npos);
   }
 
@@ -151,9 +151,9 @@ namespace {
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(dir + "/err.txt");
     const std::string text = read_text(out);
-    EXPECT_NE(text.find("annulus-edmd snapshot 3"), std::string::npos) << text.substr(0, 300);
+    EXPECT_NE(text.find("annulus-edmd snapshot 4"), std::string::npos) << text.substr(0, 300);
     EXPECT_NE(text.find("# end: "), std::string::npos);
-    EXPECT_LT(text.find("# annulus-edmd: "), text.find("annulus-edmd snapshot 3"));
+    EXPECT_LT(text.find("# annulus-edmd: "), text.find("annulus-edmd snapshot 4"));
   }
 
   // A FIFO that nobody reads would block the run: refused with the reason.

@@ -95,16 +95,19 @@ namespace {
 
   // run(0 -> 2T) equals run(0 -> T) + restart + run(T -> 2T), bitwise: the
   // snapshot carries the whole state and the stops of the two runs differ.
-  TEST(Run, RestartContinuesExactly)
+  // A run restarted from its snapshot ends bitwise as the run straight
+  // through; `extra` options are added to every run.
+  void check_restart_continues_exactly(const std::vector<std::string> &extra)
   {
     const auto dir = scratch_dir();
-    const std::vector<std::string> common = {"-q",
-                                             "--set",
-                                             "output.fields=none",
-                                             "--set",
-                                             "run.equilibration=0",
-                                             "--set",
-                                             "output.log_interval=0.03"};
+    std::vector<std::string> common = {"-q",
+                                       "--set",
+                                       "output.fields=none",
+                                       "--set",
+                                       "run.equilibration=0",
+                                       "--set",
+                                       "output.log_interval=0.03"};
+    common.insert(common.end(), extra.begin(), extra.end());
     auto with = [&](std::vector<std::string> args) {
       return run_on("monolayer.yaml", std::move(args), common);
     };
@@ -128,8 +131,11 @@ namespace {
       EXPECT_EQ(x.collisions, y.collisions) << k.name;
       EXPECT_EQ(x.impacts, y.impacts) << k.name;
       EXPECT_EQ(x.tc_elastic, y.tc_elastic) << k.name;
-      for (auto energy : {&ContactTally::dissipated, &ContactTally::impact_energy,
-                          &ContactTally::rebound_energy, &ContactTally::restitution_excess})
+      EXPECT_EQ(x.rough, y.rough) << k.name;
+      EXPECT_EQ(x.sliding, y.sliding) << k.name;
+      for (auto energy :
+           {&ContactTally::dissipated, &ContactTally::impact_energy, &ContactTally::rebound_energy,
+            &ContactTally::restitution_excess, &ContactTally::tangential_dissipated})
         EXPECT_TRUE(same(x.*energy, y.*energy)) << k.name;
     }
     EXPECT_TRUE(same(a.work_base, b.work_base));
@@ -142,6 +148,22 @@ namespace {
           std::memcmp(&whole.particles[i], &continued.particles[i], sizeof(ParticleState)) != 0;
     EXPECT_EQ(differing, 0u);
     EXPECT_EQ(read_text(dir + "/whole/final.data"), read_text(dir + "/second/final.data"));
+  }
+
+  TEST(Run, RestartContinuesExactly)
+  {
+    check_restart_continues_exactly({});
+  }
+
+  // Rough grains and boundaries: the spins and the rough-contact tallies
+  // travel in the snapshot too.
+  TEST(Run, RoughRestartContinuesExactly)
+  {
+    std::vector<std::string> rough;
+    for (const char *kind : {"grain", "base", "inner", "outer"})
+      for (const std::string &value : {std::string("mu=0.1"), std::string("beta0=0.3")})
+        rough.insert(rough.end(), {"--set", std::string("friction.") + kind + "." + value});
+    check_restart_continues_exactly(rough);
   }
 
 }    // namespace

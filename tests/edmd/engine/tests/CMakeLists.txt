@@ -9,7 +9,9 @@ add_executable(test_edmd_engine
   test_bulk.cpp
   test_contact_diagnostics.cpp
   test_scenes.cpp
+  test_rough.cpp
   test_single_grain.cpp
   test_stress.cpp)
 target_link_libraries(test_edmd_engine PRIVATE annulus_edmd_fixtures GTest::gtest_main)
+target_include_directories(test_edmd_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gtest_discover_tests(test_edmd_engine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,46 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 602
+# grid (box units): nr 22 nz 20 ntheta 1 r 0.0175 0.0725 z 0 0.05 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 300000 blocks: 20 samples_per_block: 15000 weighting: centre min_weight: 10
+# window (time units): start 2 block_duration 30
+# rolls: clockwise code 1 strength 0.121282 strength_error 0.00303386 order 0 order_error 0.000468244 upflow_r 4.25
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.248 bulk_rows 13 bulk_z 1.25 7.25 bulk_top 7.28521 flux_threshold 0.00666599
+# inner wall: free band_edge_r 5.5 rows 13 down 0 up 13 confidence 0 mean_down_flux -0.0160068 error 0.00175294
+# outer wall: carries band_edge_r 12.5 rows 13 down 13 up 0 confidence 1 mean_down_flux 0.03333 error 0.00165398
+# cells: 2 roll 1 eddy 0 cell 1
+# cell 1: clockwise roll psi 0.121282 error 0.00303386 r 10.5 z 4.75 extent_r 4.5 13.5 extent_z 1.25 9.75 centre 9.50986 5.52908 edges 292 height_share 1 touches inner,outer,base
+# cell 2: counterclockwise cell psi -0.0398078 error 0.00190602 r 13.5 z 3.75 extent_r 13.5 13.5 extent_z 2.25 8.75 centre 13.5 4.73411 edges 14 height_share 0.8462 touches outer,base
+# extremes: positive psi 0.121282 error 0.00303386 r 10.5 z 4.75 negative psi -0.0398078 error 0.00190602 r 13.5 z 3.75
+# walls: e_iw 0.62 e_ow 0.79 equal-dissipation e_ow (Eq. 5) 0.908276
+# contacts grains: collisions 13598160 tc_elastic_share 0.000223266 graze_share 0 dissipated 11810840.14 e_set 0.91 e_energy 0.9100229247 e_collision 0.9100200939
+# contacts base: collisions 4569004 tc_elastic_share 0.225912 graze_share 0.00177654 dissipated 4069311.859 e_set 0.91 e_energy 0.9100110357 e_collision 0.9303320582
+# contacts inner: collisions 561805 tc_elastic_share 0.000122818 graze_share 0 dissipated 765119.1367 e_set 0.62 e_energy 0.6200824803 e_collision 0.620046671
+# contacts outer: collisions 2301942 tc_elastic_share 0.000413495 graze_share 0.0870335 dissipated 2113095.238 e_set 0.79 e_energy 0.7900763508 e_collision 0.790086834
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 0.66716369 0.001669 1.2593703 0.004128 0.66624109 0.001335 1.2581849 0.00402
+2 4.75 0.75173597 0.002048 1.237981 0.002479 0.75071805 0.001553 1.2379086 0.002475
+3 5.25 0.79733903 0.002114 1.2683458 0.002589 0.79706689 0.001578 1.2682854 0.002594
+4 5.75 0.8306812 0.002037 1.3054387 0.002952 0.83023017 0.001725 1.3054007 0.002943
+5 6.25 0.85468643 0.001884 1.3403683 0.002792 0.85516749 0.001318 1.3403636 0.002785
+6 6.75 0.87082281 0.001627 1.3615616 0.002183 0.87148247 0.001436 1.3615042 0.002173
+7 7.25 0.88476355 0.00152 1.3718654 0.001977 0.88501361 0.001091 1.3717335 0.001977
+8 7.75 0.89039387 0.001797 1.3853164 0.002545 0.89208054 0.001459 1.3850519 0.002555
+9 8.25 0.89450979 0.001257 1.3913085 0.002833 0.89608592 0.001022 1.3909154 0.002814
+10 8.75 0.8961841 0.001568 1.3897491 0.002168 0.89619944 0.001202 1.3893413 0.002152
+11 9.25 0.89406273 0.001316 1.3885297 0.00189 0.89464685 0.0008645 1.3882629 0.001869
+12 9.75 0.88958824 0.001034 1.3849293 0.002601 0.89033733 0.0009946 1.3847545 0.002591
+13 10.25 0.87910436 0.00141 1.3801157 0.00245 0.87963817 0.001129 1.3800538 0.002445
+14 10.75 0.86613693 0.001276 1.3652558 0.002505 0.86657885 0.001162 1.3652513 0.002507
+15 11.25 0.85154779 0.001252 1.3497336 0.002114 0.85129403 0.001058 1.349638 0.00212
+16 11.75 0.83645686 0.0009344 1.3264912 0.002644 0.83567997 0.0008577 1.3261911 0.002656
+17 12.25 0.81251268 0.00102 1.2973678 0.002283 0.81238787 0.0007376 1.2967173 0.002274
+18 12.75 0.79074648 0.0007276 1.261846 0.002524 0.79082799 0.0007287 1.2610405 0.002539
+19 13.25 0.76346176 0.001061 1.2482399 0.001924 0.76350687 0.0006834 1.2476588 0.001931
+20 13.75 0.72858089 0.001199 1.3058847 0.002085 0.72826129 0.001068 1.3056448 0.002087
+21 14.25 nan nan nan nan nan nan nan nan

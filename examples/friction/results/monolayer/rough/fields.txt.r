@@ -1,0 +1,46 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 602
+# grid (box units): nr 22 nz 20 ntheta 1 r 0.0175 0.0725 z 0 0.05 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 300000 blocks: 20 samples_per_block: 15000 weighting: centre min_weight: 10
+# window (time units): start 2 block_duration 30
+# rolls: clockwise code 1 strength 0.115797 strength_error 0.00503692 order 0 order_error 0 upflow_r 4.25
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.248 bulk_rows 13 bulk_z 1.25 7.25 bulk_top 7.28836 flux_threshold 0.00574033
+# inner wall: free band_edge_r 5.5 rows 13 down 0 up 13 confidence 0 mean_down_flux -0.0152442 error 0.00126159
+# outer wall: carries band_edge_r 12.5 rows 13 down 13 up 0 confidence 1 mean_down_flux 0.0287017 error 0.00312373
+# cells: 2 roll 1 eddy 0 cell 1
+# cell 1: clockwise roll psi 0.115797 error 0.00503692 r 10.5 z 4.75 extent_r 4.5 13.5 extent_z 1.25 9.75 centre 9.42495 5.53835 edges 294 height_share 1 touches inner,outer,base
+# cell 2: counterclockwise cell psi -0.0413038 error 0.00266814 r 13.5 z 3.75 extent_r 13 13.5 extent_z 2.25 8.25 centre 13.4534 4.74117 edges 17 height_share 0.8462 touches outer,base
+# extremes: positive psi 0.115797 error 0.00503692 r 10.5 z 4.75 negative psi -0.0413038 error 0.00266814 r 13.5 z 3.75
+# walls: e_iw 0.62 e_ow 0.79 equal-dissipation e_ow (Eq. 5) 0.908276
+# contacts grains: collisions 13585298 tc_elastic_share 0.000222078 graze_share 0 dissipated 11794724.74 e_set 0.91 e_energy 0.9100234535 e_collision 0.910019987
+# contacts base: collisions 4596972 tc_elastic_share 0.230751 graze_share 0.00174136 dissipated 4066683.638 e_set 0.91 e_energy 0.9100119732 e_collision 0.9307675562
+# contacts inner: collisions 561016 tc_elastic_share 8.9124e-05 graze_share 0 dissipated 765377.0146 e_set 0.62 e_energy 0.6200493371 e_collision 0.6200338671
+# contacts outer: collisions 2292565 tc_elastic_share 0.000431966 graze_share 0.082105 dissipated 2120721.82 e_set 0.79 e_energy 0.7900782649 e_collision 0.7900907128
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 0.66720768 0.00109 1.2538301 0.003369 0.66881818 0.0008172 1.252848 0.003361
+2 4.75 0.75101302 0.001436 1.2399931 0.003422 0.75165638 0.0013 1.2398734 0.00343
+3 5.25 0.79514074 0.001857 1.2683587 0.003114 0.79727722 0.001725 1.2682565 0.003125
+4 5.75 0.83081176 0.001501 1.3141243 0.003213 0.83112476 0.001142 1.3141149 0.003217
+5 6.25 0.85603424 0.001445 1.3420843 0.002694 0.85556897 0.00128 1.3420587 0.002684
+6 6.75 0.87612907 0.001378 1.3644988 0.002787 0.87675958 0.000875 1.3643902 0.002774
+7 7.25 0.88575779 0.001733 1.3778573 0.002326 0.8865007 0.001267 1.3776127 0.002311
+8 7.75 0.8927781 0.001635 1.3829935 0.002229 0.89420627 0.001256 1.3826621 0.002206
+9 8.25 0.89710291 0.001573 1.3888234 0.00222 0.89796106 0.001134 1.3885152 0.002199
+10 8.75 0.89769277 0.00157 1.3919018 0.003324 0.8977373 0.001245 1.3915754 0.003304
+11 9.25 0.89395593 0.001541 1.3919281 0.003171 0.89360975 0.001303 1.3917267 0.003137
+12 9.75 0.88902928 0.00126 1.3877013 0.002214 0.88809551 0.0007289 1.3875656 0.002195
+13 10.25 0.88185659 0.001203 1.3798746 0.002519 0.88083791 0.0009685 1.3798669 0.002519
+14 10.75 0.86723927 0.0008808 1.3675943 0.002384 0.86729385 0.001017 1.3675819 0.002392
+15 11.25 0.8527571 0.000886 1.3524091 0.002054 0.85368037 0.001122 1.3523177 0.002057
+16 11.75 0.8345827 0.0007929 1.3285688 0.002083 0.83482029 0.0009159 1.3282881 0.002083
+17 12.25 0.81376525 0.0007981 1.3021861 0.002282 0.81402283 0.0008689 1.3016484 0.002287
+18 12.75 0.78903748 0.001188 1.2648356 0.00177 0.78986462 0.001183 1.2640379 0.001781
+19 13.25 0.76411239 0.0009985 1.2554616 0.002275 0.76390023 0.0009272 1.2549463 0.002286
+20 13.75 0.72805999 0.001168 1.3101409 0.002508 0.72854161 0.001181 1.3098681 0.002504
+21 14.25 nan nan nan nan nan nan nan nan

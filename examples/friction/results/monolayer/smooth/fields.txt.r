@@ -1,0 +1,45 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 602
+# grid (box units): nr 22 nz 20 ntheta 1 r 0.0175 0.0725 z 0 0.05 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 300000 blocks: 20 samples_per_block: 15000 weighting: centre min_weight: 10
+# window (time units): start 2 block_duration 30
+# rolls: unclear code 0 strength 0 strength_error 0 order 0 order_error 0 upflow_r 4.25
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.248 bulk_rows 15 bulk_z 1.25 8.25 bulk_top 8.26148 flux_threshold 0.00253687
+# inner wall: free band_edge_r 5.5 rows 15 down 0 up 15 confidence 0 mean_down_flux -0.0360209 error 0.0020386
+# outer wall: undecided band_edge_r 12.5 rows 15 down 15 up 0 confidence 0.99575 mean_down_flux 0.0126844 error 0.00314219
+# cells: 1 roll 0 eddy 0 cell 1
+# cell 1: clockwise cell psi 0.0732716 error 0.00394658 r 8.5 z 6.25 extent_r 4.5 13.5 extent_z 1.25 9.75 centre 8.51026 6.22365 edges 300 height_share 1 touches inner,outer,base
+# extremes: positive psi 0.0732716 error 0.00394658 r 8.5 z 6.25 negative psi -0.014933 error 0.00374248 r 13.5 z 2.75
+# walls: e_iw 0.62 e_ow 0.79 equal-dissipation e_ow (Eq. 5) 0.908276
+# contacts grains: collisions 12093403 tc_elastic_share 0.000252534 graze_share 0 dissipated 8377305.621 e_set 0.91 e_energy 0.9100227888 e_collision 0.9100227281
+# contacts base: collisions 3471046 tc_elastic_share 0.14542 graze_share 0.00124833 dissipated 3042676.717 e_set 0.91 e_energy 0.9100121041 e_collision 0.9230877895
+# contacts inner: collisions 680792 tc_elastic_share 0.000105759 graze_share 0 dissipated 1378696.255 e_set 0.62 e_energy 0.6200585845 e_collision 0.6200401885
+# contacts outer: collisions 5192928 tc_elastic_share 0.00140227 graze_share 0.464286 dissipated 3324955.664 e_set 0.79 e_energy 0.7902403754 e_collision 0.7902944759
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 1.4597891 0.005146 2.311576 0.003921 1.4578218 0.003379 2.3099565 0.003887
+2 4.75 1.5956854 0.003183 2.26115 0.007696 1.5921614 0.002721 2.2606957 0.007677
+3 5.25 1.6752441 0.003584 2.2502021 0.004885 1.6733199 0.002245 2.2500726 0.004874
+4 5.75 1.7276865 0.003719 2.2905454 0.006036 1.7259655 0.003328 2.2904593 0.006015
+5 6.25 1.7629552 0.003484 2.3195149 0.006263 1.7641976 0.003455 2.3194492 0.006232
+6 6.75 1.7933957 0.003366 2.3474427 0.005949 1.7944394 0.002845 2.3473829 0.005947
+7 7.25 1.813543 0.003378 2.3687757 0.005552 1.8139526 0.003108 2.368724 0.005542
+8 7.75 1.8306941 0.004796 2.3786063 0.005245 1.8303228 0.004053 2.3785764 0.005223
+9 8.25 1.8356227 0.003508 2.3906777 0.00575 1.8366238 0.002389 2.3906549 0.005741
+10 8.75 1.8431949 0.004301 2.3859654 0.005452 1.8414703 0.003083 2.3859558 0.005459
+11 9.25 1.8428687 0.003729 2.387769 0.00446 1.8419295 0.00256 2.3877632 0.004456
+12 9.75 1.8397309 0.002999 2.3898254 0.004278 1.8377958 0.002498 2.3898237 0.004277
+13 10.25 1.8260505 0.002287 2.3853476 0.004576 1.8262635 0.002188 2.3853076 0.004573
+14 10.75 1.812623 0.002178 2.3754879 0.004276 1.8136606 0.002448 2.3754251 0.004292
+15 11.25 1.7958441 0.002587 2.3732555 0.00455 1.7976553 0.00245 2.3731786 0.004553
+16 11.75 1.7771873 0.001682 2.3553435 0.004214 1.7787914 0.00199 2.3552051 0.004221
+17 12.25 1.75382 0.002325 2.340467 0.004762 1.7552714 0.001843 2.3402852 0.004763
+18 12.75 1.7367719 0.002373 2.3316553 0.004767 1.7375467 0.002321 2.3315015 0.004769
+19 13.25 1.7119926 0.002702 2.3780988 0.004519 1.7127889 0.002165 2.3780664 0.004519
+20 13.75 1.6900295 0.002606 2.4916988 0.005653 1.6888729 0.002537 2.4916533 0.005656
+21 14.25 nan nan nan nan nan nan nan nan

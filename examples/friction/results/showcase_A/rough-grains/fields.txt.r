@@ -1,0 +1,47 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 155
+# grid (box units): nr 22 nz 40 ntheta 1 r 0.0175 0.0725 z 0 0.1 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 75000 blocks: 150 samples_per_block: 500 weighting: centre min_weight: 10
+# window (time units): start 5 block_duration 1
+# rolls: counterclockwise code 2 strength -0.466696 strength_error 0.00750544 order 1 order_error 0 upflow_r 13.75
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.302 bulk_rows 9 bulk_z 1.75 5.75 bulk_top 5.88175 flux_threshold 0.00525562
+# inner wall: carries band_edge_r 5.5 rows 9 down 9 up 0 confidence 1 mean_down_flux 0.0262781 error 0.00402826
+# outer wall: free band_edge_r 12.5 rows 9 down 0 up 9 confidence 0 mean_down_flux -0.291182 error 0.00678079
+# cells: 3 roll 1 eddy 1 cell 1
+# cell 1: counterclockwise roll psi -0.466696 error 0.00750544 r 12.5 z 5.25 extent_r 5.5 13.5 extent_z 1.75 10.75 centre 10.3121 4.40238 edges 264 height_share 1 touches inner,outer,base
+# cell 2: clockwise cell psi 0.0555718 error 0.00284759 r 4.5 z 5.25 extent_r 4.5 5 extent_z 1.75 8.75 centre 4.61155 4.93424 edges 23 height_share 1 touches inner,base
+# cell 3: clockwise eddy psi 0.0479368 error 0.0057304 r 13.5 z 1.75 extent_r 13.5 13.5 extent_z 1.75 1.75 centre 13.5 1.75 edges 1 height_share 0.1111 touches outer,base
+# extremes: positive psi 0.0555718 error 0.00284759 r 4.5 z 5.25 negative psi -0.466696 error 0.00750544 r 12.5 z 5.25
+# walls: e_iw 0.2 e_ow 0.9 equal-dissipation e_ow (Eq. 5) 0.806897
+# contacts grains: collisions 85250155 tc_elastic_share 0.0011501 graze_share 0 dissipated 20387395.12 e_set 0.91 e_energy 0.9101319704 e_collision 0.9101035088
+# contacts base: collisions 4169246 tc_elastic_share 0.00292235 graze_share 0 dissipated 2015709.872 e_set 0.91 e_energy 0.9100382738 e_collision 0.9102630116
+# contacts inner: collisions 1976144 tc_elastic_share 0.00319764 graze_share 0 dissipated 573973.4324 e_set 0.2 e_energy 0.2113883648 e_collision 0.2025581132
+# contacts outer: collisions 3894318 tc_elastic_share 0.000636572 graze_share 5.39247e-06 dissipated 380469.1802 e_set 0.9 e_energy 0.9000931114 e_collision 0.9000636572
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 0.08689951 0.0001568 0.18456182 0.0003159 0.086865862 0.0001315 0.18446696 0.0003122
+2 4.75 0.10891857 0.000183 0.16077973 0.0003028 0.10875449 0.0001469 0.1606748 0.0003048
+3 5.25 0.12345355 0.0002283 0.17346644 0.0003488 0.12350033 0.0001798 0.17321093 0.0003516
+4 5.75 0.12986122 0.0001903 0.17876136 0.0002921 0.12986815 0.0001573 0.17846714 0.0002975
+5 6.25 0.13821615 0.0002028 0.18703481 0.0003237 0.13829901 0.0001652 0.1867797 0.000328
+6 6.75 0.1417247 0.0001843 0.19203069 0.0002998 0.14202042 0.0001457 0.1918513 0.0003036
+7 7.25 0.14656345 0.0002198 0.19583801 0.0003343 0.14654719 0.000181 0.19575677 0.0003373
+8 7.75 0.14907823 0.0002258 0.19851749 0.0002854 0.14909695 0.0001738 0.1984734 0.000286
+9 8.25 0.15125561 0.0002004 0.20041688 0.0002863 0.15113554 0.0001647 0.20039831 0.0002865
+10 8.75 0.15319686 0.0002087 0.20234079 0.0003168 0.1529693 0.0001662 0.20232921 0.0003177
+11 9.25 0.15411278 0.0001968 0.20349237 0.0003023 0.15404333 0.0001665 0.20348607 0.0003036
+12 9.75 0.15453342 0.0001826 0.20468238 0.0002905 0.15453114 0.0001459 0.20467654 0.0002904
+13 10.25 0.1547477 0.0001703 0.20468503 0.0002735 0.15482927 0.0001442 0.20467452 0.0002736
+14 10.75 0.15565023 0.000173 0.20544934 0.0002713 0.15566822 0.0001467 0.20543513 0.000272
+15 11.25 0.15592906 0.0001742 0.20536207 0.0002832 0.15611201 0.0001502 0.20535575 0.0002828
+16 11.75 0.15644365 0.0001759 0.20722078 0.0002511 0.1563651 0.0001428 0.20721159 0.0002513
+17 12.25 0.15701013 0.0001732 0.20560836 0.0002481 0.15692777 0.0001427 0.20558849 0.0002473
+18 12.75 0.15833413 0.000171 0.21169135 0.0002415 0.15814274 0.0001338 0.21168036 0.000241
+19 13.25 0.16118078 0.0002241 0.21256667 0.0002751 0.16096943 0.000171 0.21244219 0.0002725
+20 13.75 0.16566068 0.0001586 0.25084772 0.0002979 0.16564052 0.0001465 0.25047258 0.0002935
+21 14.25 nan nan nan nan nan nan nan nan

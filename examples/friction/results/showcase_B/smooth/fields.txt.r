@@ -1,0 +1,47 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 155
+# grid (box units): nr 22 nz 40 ntheta 1 r 0.0175 0.0725 z 0 0.1 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 75000 blocks: 150 samples_per_block: 500 weighting: centre min_weight: 10
+# window (time units): start 5 block_duration 1
+# rolls: clockwise code 1 strength 1.55172 strength_error 0.0148312 order 0.0291523 order_error 0.00517101 upflow_r 8.25
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.302 bulk_rows 12 bulk_z 1.75 7.25 bulk_top 7.33529 flux_threshold 0.11496
+# inner wall: free band_edge_r 5.5 rows 12 down 0 up 12 confidence 0 mean_down_flux -0.00290755 error 0.00782955
+# outer wall: carries band_edge_r 12.5 rows 12 down 12 up 0 confidence 1 mean_down_flux 0.574802 error 0.00869968
+# cells: 3 roll 1 eddy 0 cell 2
+# cell 1: clockwise roll psi 1.55172 error 0.0148312 r 10.5 z 5.25 extent_r 4.5 13.5 extent_z 1.75 14.75 centre 10.2511 5.18281 edges 357 height_share 1 touches inner,outer,base
+# cell 2: counterclockwise cell psi -0.13276 error 0.0071837 r 13.5 z 2.75 extent_r 13.5 13.5 extent_z 1.75 5.75 centre 13.5 3.38812 edges 9 height_share 0.75 touches outer,base
+# cell 3: counterclockwise cell psi -0.0649031 error 0.0056891 r 5.5 z 7.25 extent_r 4.5 6.5 extent_z 5.75 11.75 centre 5.54706 7.917 edges 48 height_share 0.3333 touches inner
+# extremes: positive psi 1.55172 error 0.0148312 r 10.5 z 5.25 negative psi -0.13276 error 0.0071837 r 13.5 z 2.75
+# walls: e_iw 0.2 e_ow 0.2 equal-dissipation e_ow (Eq. 5) 0.806897
+# contacts grains: collisions 71467889 tc_elastic_share 0.00161594 graze_share 0 dissipated 14023372.43 e_set 0.91 e_energy 0.9101242736 e_collision 0.9101454348
+# contacts base: collisions 3703133 tc_elastic_share 0.00361964 graze_share 0 dissipated 2339349.26 e_set 0.91 e_energy 0.9100409334 e_collision 0.9103257674
+# contacts inner: collisions 1508529 tc_elastic_share 0.00209608 graze_share 0 dissipated 1071386.256 e_set 0.2 e_energy 0.2068103145 e_collision 0.2016768653
+# contacts outer: collisions 12773337 tc_elastic_share 0.021216 graze_share 0.203104 dissipated 4053747.208 e_set 0.2 e_energy 0.2441489878 e_collision 0.2169728014
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 0.27065422 0.0005575 0.45902164 0.0008358 0.27031664 0.0005062 0.45896744 0.0008258
+2 4.75 0.36969676 0.0007323 0.44516523 0.001033 0.36926962 0.00067 0.4451535 0.001031
+3 5.25 0.41445478 0.0007803 0.49414858 0.001068 0.41496815 0.0006858 0.4941473 0.001068
+4 5.75 0.45762988 0.0008714 0.52656349 0.00102 0.45698957 0.0006744 0.52625902 0.001009
+5 6.25 0.4871467 0.001055 0.55796679 0.001189 0.48624133 0.000858 0.55726628 0.00116
+6 6.75 0.50810006 0.0009681 0.57920945 0.001128 0.50729975 0.0008186 0.57738821 0.001088
+7 7.25 0.52135863 0.0009375 0.59476748 0.001112 0.52140016 0.00081 0.5919973 0.001047
+8 7.75 0.52785642 0.0008962 0.59853654 0.001083 0.52778112 0.0007415 0.59484623 0.00103
+9 8.25 0.52915406 0.0008958 0.6005707 0.001138 0.52902179 0.0007441 0.59682212 0.001075
+10 8.75 0.52493443 0.0008293 0.59661367 0.00103 0.52536441 0.0006558 0.5932394 0.000977
+11 9.25 0.51633254 0.0008197 0.58481017 0.001037 0.51594702 0.0006451 0.58263956 0.0009921
+12 9.75 0.5015389 0.0007671 0.57134228 0.0009429 0.50133354 0.0005924 0.5702972 0.0009166
+13 10.25 0.48077985 0.000582 0.55218215 0.0008736 0.48033442 0.0005001 0.55200127 0.0008586
+14 10.75 0.45733687 0.0006138 0.52959859 0.0007424 0.45680149 0.0005111 0.52952314 0.0007447
+15 11.25 0.42552234 0.0005608 0.49896004 0.000663 0.42566778 0.0005014 0.49813703 0.0006772
+16 11.75 0.39307535 0.0005029 0.46864348 0.0007014 0.39273003 0.0004166 0.46604483 0.0007187
+17 12.25 0.34949423 0.0004137 0.4264979 0.0005095 0.34941869 0.0003597 0.42328386 0.0005259
+18 12.75 0.30975046 0.0003747 0.3885838 0.0005378 0.3094245 0.0003318 0.3845867 0.0005526
+19 13.25 0.25885882 0.0003153 0.34186274 0.0004255 0.25878448 0.0002672 0.3398025 0.0004328
+20 13.75 0.19287743 0.0002077 0.38452933 0.0004085 0.19287875 0.0001845 0.38446434 0.0004054
+21 14.25 nan nan nan nan nan nan nan nan

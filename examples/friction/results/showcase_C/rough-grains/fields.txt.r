@@ -1,0 +1,47 @@
+# USER-ANNULUS fields, format 2: radial temperature profiles over a height band
+# source: annulus-edmd
+# time: 155
+# grid (box units): nr 22 nz 40 ntheta 1 r 0.0175 0.0725 z 0 0.1 axis 0 0
+# units: reduced: lengths / sigma, velocities / sqrt(g sigma), temperatures / (m g sigma), number fluxes * sigma^3 / sqrt(g sigma), psi * sqrt(sigma / g); sigma 0.005 m 0.0001874 g 9.81
+# grains (box units): diameter 0.005 mass 0.0001874
+# samples: 75000 blocks: 150 samples_per_block: 500 weighting: centre min_weight: 10
+# window (time units): start 5 block_duration 1
+# rolls: unclear code 0 strength 0 strength_error 0 order nan order_error nan upflow_r 13.75
+# roll criterion: wall_band 2 bulk_fraction 0.9 height_fraction 0.5 flux_fraction 0.2 significance 3 cell_significance 5
+# roll rows: z_min 1.302 bulk_rows 9 bulk_z 1.75 5.75 bulk_top 5.8137 flux_threshold 0
+# inner wall: free band_edge_r 5.5 rows 9 down 0 up 9 confidence 0 mean_down_flux -0.0233117 error 0.00416502
+# outer wall: free band_edge_r 12.5 rows 9 down 0 up 9 confidence 0 mean_down_flux -0.196563 error 0.00670907
+# cells: 3 roll 0 eddy 0 cell 3
+# cell 1: counterclockwise cell psi -0.405659 error 0.00483451 r 13.5 z 5.25 extent_r 11.5 13.5 extent_z 1.75 10.75 centre 12.8563 4.69201 edges 74 height_share 1 touches outer,base
+# cell 2: clockwise cell psi 0.0711781 error 0.00309653 r 4.5 z 5.25 extent_r 4.5 5.5 extent_z 1.75 8.25 centre 4.85264 4.36347 edges 40 height_share 1 touches inner,base
+# cell 3: counterclockwise cell psi -0.0550954 error 0.00661824 r 7 z 4.75 extent_r 6 8.5 extent_z 2.25 7.25 centre 7.27824 4.62725 edges 46 height_share 0.8889 touches base
+# extremes: positive psi 0.0711781 error 0.00309653 r 4.5 z 5.25 negative psi -0.405659 error 0.00483451 r 13.5 z 5.25
+# walls: e_iw 0.2 e_ow 0.6 equal-dissipation e_ow (Eq. 5) 0.806897
+# contacts grains: collisions 84724039 tc_elastic_share 0.0011593 graze_share 0 dissipated 19566287.82 e_set 0.91 e_energy 0.9101330045 e_collision 0.9101043374
+# contacts base: collisions 4191155 tc_elastic_share 0.00198585 graze_share 0 dissipated 1997746.666 e_set 0.91 e_energy 0.9100375762 e_collision 0.9101787264
+# contacts inner: collisions 1823672 tc_elastic_share 0.00297148 graze_share 0 dissipated 554420.0857 e_set 0.2 e_energy 0.2101688285 e_collision 0.2023771819
+# contacts outer: collisions 5352537 tc_elastic_share 0.00117687 graze_share 0.0022608 dissipated 1305561.243 e_set 0.6 e_energy 0.6008941801 e_collision 0.6004707481
+# band: z from 2.5 to 5
+# columns: ir r T2_x T2_x_err T2_z T2_z_err Tf_x Tf_x_err Tf_z Tf_z_err
+0 3.75 nan nan nan nan nan nan nan nan
+1 4.25 0.091683974 0.0001634 0.19370552 0.000379 0.091591678 0.0001375 0.19348732 0.0003706
+2 4.75 0.11539774 0.000197 0.16873019 0.000326 0.11541883 0.0001696 0.16871113 0.0003273
+3 5.25 0.129407 0.0002178 0.18110471 0.0003715 0.12953077 0.0001932 0.18100625 0.0003744
+4 5.75 0.13649458 0.0002201 0.18693387 0.000331 0.13655553 0.00019 0.18684413 0.0003341
+5 6.25 0.14474683 0.0002247 0.19499332 0.0003363 0.14455499 0.0001733 0.19492665 0.0003412
+6 6.75 0.14879986 0.0002121 0.19964652 0.0003446 0.14887416 0.0001862 0.19963137 0.0003451
+7 7.25 0.15245188 0.0002183 0.20281972 0.0003247 0.15251512 0.0001888 0.20281897 0.0003239
+8 7.75 0.1551068 0.0002214 0.20625206 0.000326 0.15486932 0.0001766 0.2062445 0.0003255
+9 8.25 0.15613784 0.0002352 0.20758891 0.000311 0.15599398 0.0001919 0.20756567 0.0003078
+10 8.75 0.15626439 0.0002077 0.20702265 0.0002866 0.15623326 0.000176 0.20699453 0.0002858
+11 9.25 0.15600987 0.0002095 0.20706564 0.0002889 0.15606336 0.0001706 0.2070486 0.0002876
+12 9.75 0.15492393 0.0002007 0.2062538 0.000268 0.15496802 0.0001674 0.20624827 0.0002666
+13 10.25 0.1534571 0.0002013 0.20465777 0.0002806 0.15340078 0.0001583 0.20465424 0.0002819
+14 10.75 0.15072722 0.0001979 0.202188 0.0002934 0.1507088 0.0001517 0.20214774 0.0002958
+15 11.25 0.14733252 0.0001801 0.19842158 0.0002539 0.1472138 0.0001436 0.19833111 0.000257
+16 11.75 0.14366152 0.0001734 0.19514368 0.0002563 0.14354304 0.0001384 0.19497773 0.0002601
+17 12.25 0.13751888 0.0001496 0.18751333 0.0002363 0.13744916 0.0001217 0.18736539 0.000238
+18 12.75 0.13134031 0.0001539 0.18559323 0.0002217 0.131217 0.0001314 0.18547855 0.0002233
+19 13.25 0.12534392 0.0001381 0.17887077 0.0002099 0.12533515 0.0001193 0.17886742 0.00021
+20 13.75 0.11775766 0.0001198 0.21864209 0.0002419 0.11777873 0.0001056 0.21816666 0.000237
+21 14.25 nan nan nan nan nan nan nan nan
