@@ -155,8 +155,9 @@ double Engine::Impl::sine_base_time(const Motion &p, double t_start, double &spe
 // pointing from the boundary into the domain, in the frame of a boundary
 // moving at boundary_speed along that normal, leaving the grain separating
 // at least at floor_speed, with the boundary's restitution e or, when the
-// TC model makes the collision elastic, 1; records it in `tally`. Returns
-// the dissipated energy.
+// TC model makes the collision elastic, 1, then gives a rough contact its
+// tangential impulse; records it in `tally`. Returns the energy the normal
+// impulse dissipated (the base's work needs it apart).
 double Engine::Impl::reflect(int i, double nx, double ny, double nz, double boundary_speed,
                              double e, bool elastic, double floor_speed, const Roughness &roughness,
                              ContactTally &tally)
@@ -170,7 +171,7 @@ double Engine::Impl::reflect(int i, double nx, double ny, double nz, double boun
   p.vx += dv * nx;
   p.vy += dv * ny;
   p.vz += dv * nz;
-  double lost = 0.5 * mass * (u * u - u_after * u_after);
+  const double lost = 0.5 * mass * (u * u - u_after * u_after);
   ++tally.collisions;
   if (grazing) {
     ++tally.grazes;
@@ -178,11 +179,11 @@ double Engine::Impl::reflect(int i, double nx, double ny, double nz, double boun
     if (elastic && e != 1.0) ++tally.tc_elastic;
     record_impact(tally, mass, -u, u_after, e);
   }
+  tally.dissipated += lost;
   if (!spin.empty() && !elastic && roughness.rough()) {
     const double n[3] = {nx, ny, nz};
-    lost += rough_impulse(i, -1, n, dv, roughness, tally);
+    tally.dissipated += rough_impulse(i, -1, n, dv, roughness, tally);
   }
-  tally.dissipated += lost;
   return lost;
 }
 
@@ -195,7 +196,7 @@ double Engine::Impl::rough_impulse(int i, int j, const double n[3], double norma
   // no tangential part.
   Motion &a = motion[i];
   Spin &wa = spin[i];
-  const bool pair = j >= 0;
+  const bool pair = j >= 0;    // (indexed as j >= 0 below, which cppcheck follows)
   double w[3] = {wa.x, wa.y, wa.z}, g[3] = {a.vx, a.vy, a.vz};
   if (j >= 0) {
     const Motion &b = motion[j];
@@ -306,14 +307,12 @@ void Engine::Impl::collide_boundary(int i, double t)
     // depth against the largest relative acceleration.
     const double escape = 2.0 * std::sqrt(2.0 * base_acceleration_bound * std::max(depth, 0.0));
     const double ke_before = 0.5 * mass * p.vz * p.vz;
-    const double tangential_before = tallies.base.tangential_dissipated;
+    // The base moves along its normal: only the normal impulse works (a
+    // tangential one changes no vertical speed).
     const double lost =
         reflect(i, 0.0, 0.0, 1.0, g.base_speed, cfg.e_base, elastic,
                 std::max(min_separation_speed, escape), cfg.rough_base, tallies.base);
-    // The base moves along its normal: only the normal impulse works
-    // (the tangential one changes no vertical speed and dissipates its own loss).
-    const double tangential_lost = tallies.base.tangential_dissipated - tangential_before;
-    tallies.work_base += 0.5 * mass * p.vz * p.vz - ke_before + lost - tangential_lost;
+    tallies.work_base += 0.5 * mass * p.vz * p.vz - ke_before + lost;
     break;
   }
   default:

@@ -517,8 +517,9 @@ struct Engine::Impl {
   // Reflects the velocity component along the unit normal (nx, ny, nz)
   // pointing from the boundary into the domain, in the frame of a boundary
   // moving at boundary_speed along that normal, with restitution e (1 when
-  // elastic), leaving the grain separating at least at floor_speed;
-  // records the collision in `tally`. Returns the dissipated energy.
+  // elastic), leaving the grain separating at least at floor_speed, and
+  // applies a rough contact's tangential impulse; records the collision in
+  // `tally`. Returns the energy the normal impulse dissipated.
   double reflect(int i, double nx, double ny, double nz, double boundary_speed, double e,
                  bool elastic, double floor_speed, const Roughness &roughness, ContactTally &tally);
   // The tangential impulse of a rough contact (Walton's rule, docs/physics.rst

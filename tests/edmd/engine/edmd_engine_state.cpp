@@ -188,7 +188,7 @@ void Engine::Impl::load(const std::vector<ParticleState> &states, bool keep_cloc
     Motion &m = motion[i];
     const double values[] = {s.x, s.y, s.z, s.vx, s.vy, s.vz, s.wx, s.wy, s.wz};
     for (double v : values)
-      if (!std::isfinite(v)) fail(particle_message(i, "non-finite position or velocity"));
+      if (!std::isfinite(v)) fail(particle_message(i, "non-finite position, velocity or spin"));
     // Between smooth contacts a spin never changes and couples to nothing:
     // it is not followed (state_now gives 0).
     if (rotation) spin[i] = Spin{s.wx, s.wy, s.wz};
