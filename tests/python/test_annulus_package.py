@@ -30,21 +30,13 @@ import sys
 from collections.abc import Callable
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(REPO, "tools"))
+sys.path[:0] = [os.path.join(REPO, "tools"), os.path.join(REPO, "tests", "support")]
+from checks import Checks  # noqa: E402  (the scripts' tally of checks)
 import annulus  # noqa: E402
 import numpy as np  # noqa: E402
 
 COMPANIONS = ("", ".z", ".r", ".rolls", ".modes", ".blocks")
 
-
-class Checks:
-    def __init__(self) -> None:
-        self.failures: list[str] = []
-
-    def __call__(self, ok: bool, what: str) -> None:
-        print(("ok   " if ok else "FAIL ") + what, flush=True)
-        if not ok:
-            self.failures.append(what)
 
 
 def file_table(path: str) -> tuple[list[str], list[list[str]], dict[str, list[str]]]:

@@ -39,7 +39,8 @@ import sys
 import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(REPO, "tools"))
+sys.path[:0] = [os.path.join(REPO, "tools"), os.path.join(REPO, "tests", "support")]
+from checks import Checks  # noqa: E402  (the scripts' tally of checks)
 import annulus  # noqa: E402
 from annulus import crosscheck, pept, plot  # noqa: E402
 import numpy as np  # noqa: E402
@@ -48,15 +49,6 @@ TOOL = os.path.join(REPO, "tools", "annulus-pept")
 SIGMA, G = 0.005, 9.81
 R_I, R_O = 0.0175, 0.0725    # the monolayer's walls
 
-
-class Checks:
-    def __init__(self) -> None:
-        self.failures: list[str] = []
-
-    def __call__(self, ok: bool, what: str) -> None:
-        print(("ok   " if ok else "FAIL ") + what, flush=True)
-        if not ok:
-            self.failures.append(what)
 
 
 def trajectory(t: np.ndarray, x: np.ndarray, ids: np.ndarray | None = None,

@@ -26,15 +26,9 @@ import shutil
 import subprocess
 import sys
 
-
-class Checks:
-    def __init__(self) -> None:
-        self.failures: list[str] = []
-
-    def __call__(self, ok: bool, what: str) -> None:
-        print(("ok   " if ok else "FAIL ") + what)
-        if not ok:
-            self.failures.append(what)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                                "support"))
+from checks import Checks  # noqa: E402  (the scripts' tally of checks)
 
 
 def run(command: list[str]) -> subprocess.CompletedProcess[str]:

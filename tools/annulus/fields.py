@@ -175,6 +175,22 @@ def shape_header(key: str, v: dict[str, Any], where: str) -> Any:
     return v
 
 
+def read_text_lines(path: str) -> list[str]:
+    """The lines of a text file; InputError (naming the file) when it is missing,
+    a directory, not UTF-8 text or unreadable."""
+    try:
+        with open(path, "r", encoding="utf-8", errors="strict") as handle:
+            return handle.read().splitlines()
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise InputError(f"{path}: is a directory") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a text file") from None
+    except OSError as error:
+        raise InputError(f"{path}: cannot read: {error.strerror}") from None
+
+
 class FieldFile:
     """One file: its header values (meta, by the keys of HEADER_LINES, and
     units, source, time) and its columns (numpy arrays by name)."""
@@ -187,15 +203,7 @@ class FieldFile:
         # The lines as read, by meta key: what SHARED_LINES compares.
         self.header_lines: dict[str, str] = {}
         self.columns: list[str] | None = None
-        try:
-            with open(path, "r", encoding="utf-8", errors="strict") as handle:
-                lines = handle.read().splitlines()
-        except FileNotFoundError:
-            raise InputError(f"{path}: no such file") from None
-        except UnicodeDecodeError:
-            raise InputError(f"{path}: not a text file") from None
-        except OSError as error:
-            raise InputError(f"{path}: cannot read: {error.strerror}") from None
+        lines = read_text_lines(path)
         if not lines:
             raise InputError(f"{path}: empty file")
         first = re.match(r"^# USER-ANNULUS fields, format (\d+): (.*)$", lines[0])

@@ -16,7 +16,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from .fields import InputError
-from .pept import finite_number, read_text_lines, whole_number
+from .fields import read_text_lines
+from .pept import finite_number, whole_number
 
 
 @dataclass

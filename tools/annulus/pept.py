@@ -29,7 +29,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
-from .fields import SUPPORTED_FORMAT, FieldFile, InputError
+from .fields import SUPPORTED_FORMAT, FieldFile, InputError, read_text_lines
 
 if TYPE_CHECKING:
     import numpy as np
@@ -93,20 +93,6 @@ class Trajectory:
         starts = np.flatnonzero(np.r_[True, ids[1:] != ids[:-1]])
         ends = np.r_[starts[1:], len(ids)]
         return [(int(ids[a]), order[a:b]) for a, b in zip(starts, ends)]
-
-
-def read_text_lines(path: str) -> list[str]:
-    try:
-        with open(path, "r", encoding="utf-8", errors="strict") as handle:
-            return handle.read().splitlines()
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise InputError(f"{path}: is a directory") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a text file") from None
-    except OSError as error:
-        raise InputError(f"{path}: cannot read: {error.strerror}") from None
 
 
 def finite_number(text: str, where: str) -> float:
